@@ -3,6 +3,8 @@ add_executable(vitrail
   main.cpp
   cmd_bench.cpp
   cmd_glass.cpp
+  cmd_gui.cpp
+  gui.cpp
   cmd_inspect.cpp
   cmd_occlusion.cpp
   cmd_render.cpp
@@ -22,3 +24,10 @@ add_library(vitrail_charts STATIC charts.cpp heatmap.cpp)
 target_link_libraries(vitrail_charts PUBLIC vitrail_image_io PRIVATE vitrail_options)
 target_link_libraries(vitrail PRIVATE vitrail_charts)
 target_link_libraries(vitrail PRIVATE vitrail_gpu)
+# The GUI: its model (no window, no GL) is a library of its own so tests drive it directly; Dear ImGui
+# (Debian's libimgui.a holds the GLFW and OpenGL 3 backends) only for the window itself.
+add_library(vitrail_gui_model STATIC gui_model.cpp)
+target_link_libraries(vitrail_gui_model PUBLIC vitrail_core PRIVATE vitrail_options)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(imgui REQUIRED IMPORTED_TARGET imgui)
+target_link_libraries(vitrail PRIVATE vitrail_gui_model PkgConfig::imgui)

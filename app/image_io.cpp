@@ -349,13 +349,17 @@ void write_png(const std::filesystem::path& path, const FrameImage& image, doubl
   std::vector<unsigned char> pixels(3 * n);
   for (std::size_t i = 0; i < 3 * n; ++i) pixels[i] = display_value(image.rgb[i], exposure_ev);
   burn_label(pixels, image.width, image.height, label);
+  write_png_rgb8(path, image.width, image.height, pixels);
+}
 
+void write_png_rgb8(const std::filesystem::path& path, int width, int height, const std::vector<unsigned char>& rgb) {
+  if (width < 1 || height < 1) throw std::invalid_argument("write_png_rgb8: empty image");
+  require_size("rgb", rgb.size(), 3 * static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
   const std::filesystem::path temp = temporary_name(path);
   std::FILE* file = std::fopen(temp.c_str(), "wb");
   if (file == nullptr) throw InputError("cannot write " + path.string() + ": " + std::strerror(errno));
   PngSink sink{file, true};
-  const int encoded = stbi_write_png_to_func(write_png_bytes, &sink, image.width, image.height, 3, pixels.data(),
-                                             image.width * 3);
+  const int encoded = stbi_write_png_to_func(write_png_bytes, &sink, width, height, 3, rgb.data(), width * 3);
   const bool written = sink.ok;
   const bool closed = std::fclose(file) == 0;
   if (encoded == 0 || !written || !closed) {

@@ -71,6 +71,9 @@ double auto_exposure(const FrameImage& image);
 void write_png(const std::filesystem::path& path, const FrameImage& image, double exposure_ev,
                const std::string& label);
 
+/// 8-bit RGB pixels (rows top to bottom) as a PNG, by the same rule (the GUI's screenshots).
+void write_png_rgb8(const std::filesystem::path& path, int width, int height, const std::vector<unsigned char>& rgb);
+
 /// Writes `bytes` to `path` through "<path>.tmp-<pid>" and a rename, the rule above, for outputs made
 /// elsewhere (the time-lapse charts). Throws InputError when the file cannot be written.
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);

@@ -103,7 +103,12 @@ public:
   Writers(unsigned threads, std::size_t capacity) : capacity_(capacity) {
     for (unsigned t = 0; t < threads; ++t) pool_.emplace_back([this] { work(); });
   }
-  ~Writers() { finish(); }
+  ~Writers() {
+    try {
+      finish();
+    } catch (...) {  // unwinding already (a cancel, a failed render): the first error is the one to report
+    }
+  }
   void push(std::function<void()> job) {
     std::unique_lock lock(mutex_);
     space_.wait(lock, [&] { return queue_.size() < capacity_; });
@@ -251,6 +256,8 @@ void run_single(const TimelapseOptions& o) {
 
   Scene scene = load_scene(o.scene.empty() ? default_scene_path() : fs::path(o.scene));
   if (o.fidelity) scene.fidelity = Fidelity::preset_named(*o.fidelity);
+  if (o.site) scene.site = *o.site;
+  if (o.camera) scene.camera = *o.camera;
   const Zone zone = Zone::parse(scene.site.zone);
   const CivilDate date = o.date ? parse_date(*o.date) : local_date(date::floor<Microseconds>(std::chrono::system_clock::now()), zone);
   const Interval day = local_day(date, zone);
@@ -305,6 +312,20 @@ void run_single(const TimelapseOptions& o) {
   settings["height"] = o.height;
   settings["exposure"] = o.exposure;
   settings["shard"] = shard ? json(std::to_string(shard->first) + "/" + std::to_string(shard->second)) : json(nullptr);
+  if (o.site) {
+    const Observer& ob = o.site->observer;
+    settings["site"] = {{"name", o.site->name}, {"latitude", ob.latitude_deg}, {"longitude", ob.longitude_deg},
+                        {"elevation_m", ob.elevation_m}, {"timezone", o.site->zone}};
+  }
+  if (o.camera) {
+    const Camera& c = *o.camera;
+    settings["camera"] = {{"position", {c.position.x, c.position.y, c.position.z}},
+                          {"look_at", {c.look_at.x, c.look_at.y, c.look_at.z}}, {"fov", c.fov_deg}};
+  }
+  const auto report = [&](const char* pass, std::size_t done, std::size_t total) {
+    if (o.cancel && o.cancel->load(std::memory_order_relaxed)) throw InputError("cancelled");
+    if (o.progress) o.progress(pass, done, total);
+  };
 
   const fs::path dir = o.out;
   const fs::path manifest_path = dir / "manifest.json";
@@ -349,6 +370,7 @@ void run_single(const TimelapseOptions& o) {
   std::vector<bool> is_mine(instants.size(), false);
   for (std::size_t i : mine) is_mine[i] = true;
   for (std::size_t i = 0; i < instants.size(); ++i) {
+    report("series", i, instants.size());
     const bool needed = is_mine[i] || (write_png && !fixed_ev);
     if (!needed) continue;
     const Instant t = instants[i];
@@ -391,7 +413,9 @@ void run_single(const TimelapseOptions& o) {
     const unsigned threads = o.jobs > 0 ? static_cast<unsigned>(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
     Writers writers(threads, threads + 1);
     Progress progress(mine.size(), "frames");
+    std::size_t done = 0;
     for (std::size_t i : mine) {
+      report("frames", done++, mine.size());
       char name[32];
       std::snprintf(name, sizeof name, "%05zu", i);
       const fs::path exr = dir / "frames" / (std::string(name) + ".exr"), png = dir / "frames" / (std::string(name) + ".png");
@@ -423,6 +447,7 @@ void run_single(const TimelapseOptions& o) {
       progress.step();
     }
     writers.finish();
+    report("frames", mine.size(), mine.size());
   }
   if (kinds_run.mp4) make_mp4(dir);
   const double frames_s = seconds_since(t_frames);

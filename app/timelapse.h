@@ -1,10 +1,14 @@
 #pragma once
 // `vitrail timelapse`: a day of a scene's windows — per-pane series (panes.csv), charts, frames
 // (EXR/PNG/MP4) and a manifest — with resumable, shardable runs and their merge (docs/timelapse.md).
+#include <atomic>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "core/scene.h"
 
 namespace vitrail::app {
 
@@ -24,6 +28,16 @@ struct TimelapseOptions {
   bool resume = false;
   int jobs = 0;                         ///< writer threads; 0 = hardware threads
   std::vector<std::string> merge;       ///< shard directories to merge into `out`
+
+  // Set by the GUI's "Export this day" (not CLI options); each override is written into the
+  // manifest's settings, so --resume refuses a run without it.
+  std::optional<SceneSite> site;        ///< instead of the scene's site
+  std::optional<Camera> camera;         ///< instead of the scene's camera
+  /// Called on the running thread after each instant of a pass: ("series" | "frames", done, total).
+  std::function<void(const char* pass, std::size_t done, std::size_t total)> progress;
+  /// Checked between instants: when it turns true the run stops with an InputError("cancelled"),
+  /// leaving a manifest that --resume continues.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// Runs a time-lapse (or, with `merge`, merges shards). Throws InputError for bad options or a

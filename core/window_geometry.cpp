@@ -172,13 +172,17 @@ glm::dvec2 CameraModel::project(glm::dvec3 world) const {
 }
 
 CameraModel camera_for(const Scene& scene, const WindowGeometry& geometry, int width, int height) {
+  return camera_for(scene.camera, geometry, width, height);
+}
+
+CameraModel camera_for(const Camera& camera, const WindowGeometry& geometry, int width, int height) {
   double far_m = 0;
   for (int k = 0; k < 8; ++k) {
     const glm::dvec3 q{(k & 1) ? geometry.box_max.x : geometry.box_min.x, (k & 2) ? geometry.box_max.y : geometry.box_min.y,
                        (k & 4) ? geometry.box_max.z : geometry.box_min.z};
-    far_m = std::max(far_m, glm::length(q - scene.camera.position));
+    far_m = std::max(far_m, glm::length(q - camera.position));
   }
-  return CameraModel::from(scene.camera, width, height, 0.05, 1.01 * far_m + 1.0);
+  return CameraModel::from(camera, width, height, 0.05, 1.01 * far_m + 1.0);
 }
 
 }  // namespace vitrail

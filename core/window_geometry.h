@@ -79,5 +79,8 @@ struct CameraModel {
 
 /// A camera whose far plane reaches past the enclosure's farthest corner (the one to hand the GPU).
 CameraModel camera_for(const Scene& scene, const WindowGeometry& geometry, int width, int height);
+/// The same for another camera (the GUI's orbit): far enough for every corner of the enclosure, also
+/// from a position outside it (there the enclosure is culled and the clear colour shows, the same black).
+CameraModel camera_for(const Camera& camera, const WindowGeometry& geometry, int width, int height);
 
 }  // namespace vitrail

@@ -46,6 +46,7 @@ list(SORT VITRAIL_SHADER_FILES)
 
 add_library(vitrail_gpu STATIC
   context.cpp
+  display.cpp
   gl.cpp
   renderer.cpp
 )

@@ -269,6 +269,16 @@ std::vector<std::int32_t> Framebuffer::read_int() const {
                                     "Framebuffer::read_int");
 }
 
+std::int32_t Framebuffer::read_int_at(int x, int y) const {
+  if (x < 0 || y < 0 || x >= width_ || y >= height_) return -1;
+  std::int32_t id = -1;
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glGetTextureSubImage(pane_.get(), 0, x, height_ - 1 - y, 0, 1, 1, 1, GL_RED_INTEGER, GL_INT, sizeof id, &id);
+  check_gl("Framebuffer::read_int_at");
+  return id;
+}
+
 std::vector<float> Framebuffer::read_float() const {
   return read_texture<float>(sunlit_.get(), width_, height_, 1, GL_RED, GL_FLOAT, "Framebuffer::read_float");
 }

@@ -161,6 +161,8 @@ public:
   std::vector<float> read_rgba() const;       ///< 4 floats per pixel
   std::vector<std::int32_t> read_int() const;  ///< pane ids
   std::vector<float> read_float() const;       ///< sunlit fractions
+  /// The pane id at pixel (x, y), y counted down from the top (the GUI's picking); -1 outside the frame.
+  std::int32_t read_int_at(int x, int y) const;
 
   GLuint id() const { return fbo_.get(); }
   GLuint color_texture() const { return color_.get(); }

@@ -31,6 +31,7 @@ Program glass_program(const RenderFeatures& features) {
 
 Renderer::Renderer(const Scene& scene, const RenderFeatures& features, int width, int height)
     : scene_(scene),
+      view_(scene.camera),
       features_(features),
       geometry_(build_window_geometry(scene)),
       camera_(camera_for(scene, geometry_, width, height)),
@@ -54,6 +55,17 @@ Renderer::Renderer(const Scene& scene, const RenderFeatures& features, int width
   vao_.element_buffer(indices_);
   std::vector<PaneShading> empty(std::max<std::size_t>(1, scene.panes.size()));
   shading_.set_data(empty, GL_DYNAMIC_DRAW);
+}
+
+void Renderer::set_camera(const Camera& camera) {
+  view_ = camera;
+  camera_ = camera_for(view_, geometry_, framebuffer_.width(), framebuffer_.height());
+}
+
+void Renderer::resize(int width, int height) {
+  if (width == framebuffer_.width() && height == framebuffer_.height()) return;
+  framebuffer_ = Framebuffer(width, height);
+  camera_ = camera_for(view_, geometry_, width, height);
 }
 
 void Renderer::draw_passthrough() {

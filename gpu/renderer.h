@@ -26,6 +26,12 @@ public:
   const WindowGeometry& geometry() const { return geometry_; }
   /// The camera for this size (far plane past the enclosure).
   const CameraModel& camera() const { return camera_; }
+  /// Another viewpoint (the GUI's orbit and zoom) for the next draws; the geometry stays.
+  void set_camera(const Camera& camera);
+  /// A new frame size (the GUI's viewport), keeping the camera; InputError outside the driver's limits.
+  void resize(int width, int height);
+  /// The frame of the last draw: its colour texture is what gpu/display.h shows, its pane ids the picking.
+  const Framebuffer& framebuffer() const { return framebuffer_; }
   /// Draws one frame and reads it back (row 0 at the top), edges marked as render_cpu() does.
   RenderedFrame render(const FrameLighting& lighting);
   /// Draws without reading back (for timing); glFinish() waits for the GPU.
@@ -38,6 +44,7 @@ private:
   void draw_geometry();  // the index ranges with the depth rules of docs/rendering.md
 
   const Scene& scene_;
+  Camera view_;  // what camera_ is made from
   RenderFeatures features_;
   WindowGeometry geometry_;
   CameraModel camera_;

@@ -23,11 +23,13 @@ target_link_libraries(test_core PRIVATE vitrail_core GTest::gtest_main vitrail_o
 target_compile_definitions(test_core PRIVATE VITRAIL_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")
 gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)
 
-# test_charts: the time-lapse charts (app/charts), no GPU needed.
-add_executable(test_charts app/test_charts.cpp)
-target_link_libraries(test_charts PRIVATE vitrail_charts GTest::gtest_main vitrail_options)
-gtest_discover_tests(test_charts DISCOVERY_TIMEOUT 60)
 
+# Shared test helpers (PNG decoding).
+add_library(vitrail_test_support STATIC support/png_decode.cpp)
+target_include_directories(vitrail_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vitrail_test_support PRIVATE vitrail_options)
+
+add_subdirectory(app)
 add_subdirectory(cli)
 add_subdirectory(gpu)
 if(VITRAIL_BUILD_BENCH)

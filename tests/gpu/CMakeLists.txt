@@ -7,7 +7,7 @@ add_executable(test_gpu
   test_golden.cpp
   test_render.cpp
 )
-target_link_libraries(test_gpu PRIVATE vitrail_gpu vitrail_image_io OpenEXR::OpenEXR GTest::gtest_main
+target_link_libraries(test_gpu PRIVATE vitrail_gpu vitrail_image_io vitrail_test_support OpenEXR::OpenEXR GTest::gtest_main
                       vitrail_options)
 target_compile_definitions(test_gpu PRIVATE VITRAIL_SHADER_DIR="${PROJECT_SOURCE_DIR}/gpu/shaders"
                            VITRAIL_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")

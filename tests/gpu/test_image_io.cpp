@@ -17,20 +17,12 @@
 #include <ImfStringAttribute.h>
 #include <half.h>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wimplicit-fallthrough"
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_PNG
-#include <stb/stb_image.h>
-#pragma GCC diagnostic pop
 
 #include <gtest/gtest.h>
 
 #include "app/image_io.h"
 #include "core/error.h"
+#include "tests/support/png_decode.h"
 
 namespace vitrail::app {
 namespace {
@@ -238,19 +230,11 @@ TEST(AutoExposure, NinetyNinthPercentileOfTheBrightestChannelGoesToPointNine) {
   EXPECT_EQ(auto_exposure(red), 0.0);
 }
 
-struct Decoded {
-  int width = 0, height = 0;
-  std::vector<unsigned char> rgb;
-};
+using Decoded = vitrail::testing::DecodedPng;
 
 Decoded decode_png(const fs::path& path) {
-  Decoded out;
-  int channels = 0;
-  unsigned char* data = stbi_load(path.c_str(), &out.width, &out.height, &channels, 3);
-  EXPECT_NE(data, nullptr) << path;
-  if (data == nullptr) return out;
-  out.rgb.assign(data, data + static_cast<std::size_t>(out.width * out.height * 3));
-  stbi_image_free(data);
+  Decoded out = vitrail::testing::decode_png(path);
+  EXPECT_FALSE(out.rgb.empty()) << path;
   return out;
 }
 

@@ -1,0 +1,26 @@
+// `vitrail gui`: the scrubbing GUI's command line (app/gui.h, docs/gui.md).
+#include <memory>
+
+#include "app/commands.h"
+#include "app/gui.h"
+
+namespace vitrail::app {
+
+void add_gui_command(CLI::App& app) {
+  auto o = std::make_shared<GuiOptions>();
+  CLI::App* cmd = app.add_subcommand("gui", "Scrub the time of day and watch the windows change (GLFW + Dear ImGui)");
+  cmd->add_option("scene", o->scene, "Scene file (default: the bundled St. Vitus scene)");
+  cmd->add_option("--time", o->time, "Start instant, ISO 8601 (local time of the scene's zone unless it has an offset); default now");
+  cmd->add_option("--site", o->site, "A bundled site id, or LAT,LON[,ELEVATION],ZONE, instead of the scene's site");
+  cmd->add_option("--fidelity", o->fidelity, "draft, balanced or reference (default: the scene's)");
+  cmd->add_option("--optics", o->optics, "paper or full")->capture_default_str();
+  cmd->add_option("--exposure", o->exposure, "EV, or auto (from the day's brightest instant)")->capture_default_str();
+  cmd->add_option("--width", o->width, "Window width, screen coordinates")->capture_default_str();
+  cmd->add_option("--height", o->height, "Window height, screen coordinates")->capture_default_str();
+  cmd->add_option("--screenshot", o->screenshot, "Save the whole window as PNG after the last frame");
+  cmd->add_option("--quit-after-frames", o->quit_after_frames, "Quit after N frames (and the script)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--script", o->script, "Replay UI actions from FILE, one a frame (docs/gui.md)");
+  cmd->callback([o] { run_gui(*o); });
+}
+
+}  // namespace vitrail::app

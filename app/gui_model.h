@@ -1,0 +1,155 @@
+#pragma once
+// The GUI's state and rules without any window or GL (docs/gui.md), so tests drive them directly:
+// the timeline (scrubbing, stepping, playback across days and DST), camera orbit and zoom, site
+// choices, the per-pane series of the shown day (computed off the UI thread), and the --script
+// language that replays UI actions.
+#include <atomic>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/civil_time.h"
+#include "core/frame.h"
+#include "core/scene.h"
+#include "core/solar.h"
+
+namespace vitrail::app::gui {
+
+// ------------------------------------------------------------------------------------------ timeline
+
+/// The shown instant and the local day it lies in. Scrubbing and stepping pause playback; playback
+/// loops over the day; a step across midnight moves to the neighbouring day.
+class Timeline {
+public:
+  Timeline(Zone zone, Instant now);
+  const Zone& zone() const { return zone_; }
+  Instant now() const { return now_; }
+  CivilDate date() const { return date_; }
+  /// The local day [begin, end): 23 h or 25 h on DST days.
+  const Interval& day() const { return day_; }
+  /// Hours since the day's begin (local midnight, or the transition where midnight is skipped).
+  double hours() const;
+  double day_hours() const;
+
+  /// Scrubs to `hours` since the day's begin, clamped into the day (its last second at most). Pauses.
+  void scrub_to_hours(double hours);
+  /// Moves by d (±1 min, ±1 h), crossing into the neighbouring day when it leaves this one. Pauses.
+  void step(Microseconds d);
+  /// The same local clock reading on another date (the earliest instant in a DST overlap, the
+  /// transition in a gap; clamped into the day when the reading is past its end). Keeps playback.
+  void set_date(CivilDate d);
+  /// Sets the instant (its local date becomes the shown day). Pauses.
+  void set_instant(Instant t);
+
+  bool playing() const { return playing_; }
+  void set_playing(bool on) { playing_ = on; }
+  /// Simulated minutes per second of playback.
+  double speed_min_per_s() const { return speed_; }
+  void set_speed(double minutes_per_second);
+  /// Advances by speed × real_seconds while playing, looping from the day's end to its begin.
+  void advance(double real_seconds);
+
+private:
+  void move_to(Instant t);  // sets now_ and the day it lies in
+  Zone zone_;
+  Instant now_;
+  CivilDate date_;
+  Interval day_;
+  bool playing_ = false;
+  double speed_ = 10;
+};
+
+/// Day of year (1 = January 1st) and its inverse within the same year (clamped to the year's length).
+int day_of_year(CivilDate d);
+CivilDate date_of_day_of_year(int year, int day);
+int days_in_year(int year);
+
+// -------------------------------------------------------------------------------------------- camera
+
+/// Orbit about the look-at point: the eye moves on the sphere around it by `yaw_deg` (about world up)
+/// and `pitch_deg` (toward the up direction), the elevation of the eye seen from the target kept within
+/// ±85°. The distance and the target stay.
+Camera orbit(const Camera& camera, double yaw_deg, double pitch_deg);
+/// Zoom: the vertical field of view times `factor`, kept within [5°, 120°].
+Camera zoom(const Camera& camera, double factor);
+
+// ---------------------------------------------------------------------------------------------- site
+
+/// A bundled site (core/sites.h) by id, as a scene site.
+SceneSite bundled_scene_site(std::string_view id);
+/// A site typed in: latitude [−90, 90], longitude [−180, 180], elevation [−500, 9000] m and an IANA zone
+/// or offset; InputError naming the bad field.
+SceneSite custom_scene_site(double latitude_deg, double longitude_deg, double elevation_m, const std::string& zone);
+/// `--site`: a bundled id, or "LAT,LON,ZONE" / "LAT,LON,ELEVATION,ZONE".
+SceneSite parse_site_spec(std::string_view text);
+
+/// A point well inside pane `index` (the sample point farthest from its border), in world metres: where
+/// a scripted `hover` points the mouse.
+glm::dvec3 pane_inner_point(const Scene& scene, std::size_t index);
+
+// ------------------------------------------------------------------------------------ the day series
+
+/// Per-pane luminance over one local day, for the pinned pane's plot, the sun track and the day's
+/// exposure. Made by compute_day_series() on a worker thread with its own FramePipeline.
+struct DaySeries {
+  CivilDate date;
+  Interval day;
+  std::vector<double> hours;               ///< since day.begin, one per instant
+  std::vector<SolarPosition> sun;          ///< one per instant
+  std::vector<std::vector<double>> luminance_cd_m2;  ///< [pane][instant], head-on (core/series.h)
+  std::size_t brightest = 0;               ///< instant with the largest summed luminance
+  double peak(std::size_t pane) const;     ///< the pane's maximum over the day
+};
+
+/// The series at `step` over the day of `date` (both ends: begin and the last step before end).
+/// Returns nullopt when `cancel` turns true (checked between instants).
+std::optional<DaySeries> compute_day_series(const FramePipeline& pipeline, CivilDate date, const Zone& zone,
+                                            Microseconds step, const std::atomic<bool>* cancel = nullptr);
+
+// -------------------------------------------------------------------------------------------- script
+
+namespace action {
+struct SetTime { Microseconds since_midnight; };            ///< time HH:MM[:SS]
+struct SetDate { CivilDate date; };                          ///< date YYYY-MM-DD
+struct SetDayOfYear { int day; };                            ///< day N
+struct Step { Microseconds by; };                            ///< step ±N min|h (the arrow keys)
+struct Play { std::optional<bool> on; };                     ///< play | pause | toggle-play
+struct Speed { double minutes_per_second; };                 ///< speed X
+struct Scrub { double from_h, to_h; int frames; };           ///< scrub H1 H2 FRAMES (a drag, one step a frame)
+struct Hover { std::optional<std::string> pane; int x = -1, y = -1; };  ///< hover PANE | hover X Y
+struct Click { std::optional<std::string> pane; };           ///< click [PANE]: pins (hovered) pane
+struct Unpin {};                                             ///< unpin
+struct Site { std::string spec; };                           ///< site ID | site LAT,LON[,ELEV],ZONE
+struct FidelityPreset { std::string name; };                 ///< fidelity draft|balanced|reference
+struct Optics { OpticsModel model; };                        ///< optics paper|full
+struct Exposure { std::optional<double> ev; };               ///< exposure EV | exposure auto
+struct Orbit { double yaw_deg, pitch_deg; };                 ///< orbit YAW PITCH
+struct Zoom { double factor; };                              ///< zoom FACTOR
+struct ResetView {};                                         ///< reset-view
+struct Wait { int frames; };                                 ///< wait N
+struct Screenshot { std::string path; };                     ///< screenshot FILE.png
+struct Export { std::string dir; std::optional<int> step_min; };  ///< export DIR [STEP_MIN] (in the background)
+struct WaitExport {};                                        ///< wait-export (until the export ends)
+struct Quit {};                                              ///< quit
+}  // namespace action
+
+using Action = std::variant<action::SetTime, action::SetDate, action::SetDayOfYear, action::Step, action::Play,
+                            action::Speed, action::Scrub, action::Hover, action::Click, action::Unpin, action::Site,
+                            action::FidelityPreset, action::Optics, action::Exposure, action::Orbit, action::Zoom,
+                            action::ResetView, action::Wait, action::Screenshot, action::Export, action::WaitExport,
+                            action::Quit>;
+
+struct ScriptLine {
+  int line = 0;       ///< 1-based line of the file
+  std::string text;   ///< the line as written (trimmed), for the log
+  Action action;
+};
+
+/// Parses a script: one action per line, '#' starts a comment, blank lines skipped. InputError
+/// "FILE:LINE: why" for an unknown verb or a bad argument, before any window opens.
+std::vector<ScriptLine> parse_script(std::string_view text, const std::string& file_name);
+std::vector<ScriptLine> load_script(const std::filesystem::path& file);
+
+}  // namespace vitrail::app::gui

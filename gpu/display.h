@@ -1,0 +1,27 @@
+#pragma once
+// The display pass: a rendered frame (gpu/gl.h Framebuffer, RGBA32F radiance) drawn into a rectangle of
+// the window, exposed and sRGB-encoded as `vitrail render` writes its PNGs (app/image_io.h
+// display_value()), one texel per window pixel. What the GUI's viewport shows (docs/gui.md).
+#include "gpu/gl.h"
+
+namespace vitrail::gpu {
+
+/// A rectangle of the default framebuffer in GL window pixels: (x, y) is its lower-left corner.
+struct PixelRect {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+class Display {
+public:
+  /// Needs a current GL 4.5 context.
+  Display();
+  /// Draws `frame` 1:1 into `target` of the framebuffer bound now (frame.width × frame.height pixels;
+  /// the rectangle is clipped to the frame), at exposure_ev. Leaves depth test, culling and blending off.
+  void draw(const Framebuffer& frame, const PixelRect& target, double exposure_ev) const;
+
+private:
+  Program program_;
+  VertexArray empty_;  // core profile: a draw needs a vertex array, even without attributes
+};
+
+}  // namespace vitrail::gpu

@@ -1,0 +1,28 @@
+# test_charts: the time-lapse charts (app/charts), no GPU needed.
+add_executable(test_charts test_charts.cpp)
+target_link_libraries(test_charts PRIVATE vitrail_charts GTest::gtest_main vitrail_options)
+gtest_discover_tests(test_charts DISCOVERY_TIMEOUT 60)
+
+# test_gui_model: the GUI's rules without a window (app/gui_model).
+add_executable(test_gui_model test_gui_model.cpp)
+target_link_libraries(test_gui_model PRIVATE vitrail_gui_model GTest::gtest_main vitrail_options)
+target_compile_definitions(test_gui_model PRIVATE VITRAIL_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")
+gtest_discover_tests(test_gui_model DISCOVERY_TIMEOUT 60)
+
+# test_gui_window: `vitrail gui` itself in a window, driven by --script and compared with `vitrail render`.
+# It needs an X server: one ctest case runs the whole binary under xvfb-run (package xvfb, in
+# .ci/packages), so a skip there (no display arrived) fails. Without xvfb-run the case runs on $DISPLAY
+# and skips when there is none.
+add_executable(test_gui_window test_gui_window.cpp)
+target_link_libraries(test_gui_window PRIVATE vitrail_test_support vitrail_core GTest::gtest_main vitrail_options)
+target_compile_definitions(test_gui_window PRIVATE VITRAIL_EXE="$<TARGET_FILE:vitrail>"
+                           VITRAIL_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")
+add_dependencies(test_gui_window vitrail)
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME gui.window COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x900x24" $<TARGET_FILE:test_gui_window>)
+  set_tests_properties(gui.window PROPERTIES FAIL_REGULAR_EXPRESSION "SKIPPED" TIMEOUT 900)
+else()
+  add_test(NAME gui.window COMMAND test_gui_window)
+  set_tests_properties(gui.window PROPERTIES TIMEOUT 900)
+endif()

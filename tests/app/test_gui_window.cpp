@@ -1,0 +1,214 @@
+// `vitrail gui` in a real window (ctest runs this binary under xvfb-run, tests/app/CMakeLists.txt): it
+// starts, renders the time the script sets, its viewport shows the pixels of `vitrail render`, noon and
+// evening differ there, hovering and clicking pick the pane under the mouse, "Export this day" runs in
+// the background, and the GL reports no error.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "tests/support/png_decode.h"
+
+namespace vitrail {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int rc = -1;
+  std::string out, err;
+};
+
+class GuiWindow : public ::testing::Test {
+protected:
+  void SetUp() override {
+    if (std::getenv("DISPLAY") == nullptr) GTEST_SKIP() << "no X display (ctest runs this under xvfb-run)";
+    dir_ = fs::temp_directory_path() /
+           ("vitrail_test_gui_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure() && !dir_.empty()) fs::remove_all(dir_);
+  }
+  // Runs vitrail with `args` in dir_, stdout captured, stderr to a file.
+  Result vitrail(const std::string& args) const {
+    const fs::path err = dir_ / "stderr.txt";
+    const std::string cmd = "cd '" + dir_.string() + "' && '" + VITRAIL_EXE + "' " + args + " 2>'" + err.string() + "'";
+    Result r;
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    if (pipe == nullptr) return r;
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) r.out.append(buf, n);
+    const int status = ::pclose(pipe);
+    r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream e(err);
+    std::stringstream ss;
+    ss << e.rdbuf();
+    r.err = ss.str();
+    return r;
+  }
+  fs::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+  static void expect_clean(const Result& r) {
+    EXPECT_EQ(r.rc, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("gl errors: 0"), std::string::npos) << r.out;
+    EXPECT_EQ(r.err.find("GL error"), std::string::npos) << r.err;
+  }
+  fs::path dir_;
+};
+
+struct Viewport {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+Viewport viewport_of(const std::string& out) {
+  std::smatch m;
+  Viewport v;
+  if (std::regex_search(out, m, std::regex("viewport (\\d+) (\\d+) (\\d+) (\\d+)"))) {
+    v = {std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3]), std::stoi(m[4])};
+  }
+  return v;
+}
+
+// The viewport rectangle of a screenshot.
+vitrail::testing::DecodedPng crop(const vitrail::testing::DecodedPng& png, const Viewport& v) {
+  vitrail::testing::DecodedPng out;
+  out.width = v.width, out.height = v.height;
+  for (int y = v.y; y < v.y + v.height; ++y) {
+    const auto row = png.rgb.begin() + 3 * (static_cast<std::ptrdiff_t>(y) * png.width + v.x);
+    out.rgb.insert(out.rgb.end(), row, row + 3 * v.width);
+  }
+  return out;
+}
+
+TEST_F(GuiWindow, ViewportShowsWhatRenderWritesAndNoonDiffersFromEvening) {
+  const std::string common = " --exposure -10 --quit-after-frames 3 --width 1280 --height 720";
+  const Result noon = vitrail("gui --time 2026-06-21T12:00" + common + " --screenshot noon.png");
+  expect_clean(noon);
+  const Result evening = vitrail("gui --time 2026-06-21T20:45" + common + " --screenshot evening.png");
+  expect_clean(evening);
+  const Viewport v = viewport_of(noon.out);
+  ASSERT_GT(v.width, 100) << noon.out;
+  ASSERT_GT(v.height, 100) << noon.out;
+  const Result render = vitrail("render --time 2026-06-21T12:00 --exposure -10 --out render.png --width " + std::to_string(v.width) +
+                             " --height " + std::to_string(v.height));
+  ASSERT_EQ(render.rc, 0) << render.err;
+
+  const vitrail::testing::DecodedPng shot = vitrail::testing::decode_png(dir_ / "noon.png"), late = vitrail::testing::decode_png(dir_ / "evening.png"),
+                            reference = vitrail::testing::decode_png(dir_ / "render.png");
+  ASSERT_EQ(shot.width, 1280);
+  ASSERT_EQ(shot.height, 720);
+  ASSERT_EQ(reference.width, v.width);
+  const vitrail::testing::DecodedPng a = crop(shot, v), b = crop(late, v);
+  // Same pixels as `vitrail render`: the display pass rounds in float where the PNG writer rounds in
+  // double, so a channel may differ by one step.
+  std::size_t off_by_one = 0, worse = 0, lit = 0, changed = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) {
+    const int d = std::abs(int(a.rgb[i]) - int(reference.rgb[i]));
+    off_by_one += d == 1;
+    worse += d > 1;
+    lit += reference.rgb[i] > 0;
+    changed += std::abs(int(a.rgb[i]) - int(b.rgb[i])) > 8;
+  }
+  std::printf("viewport %dx%d: %zu of %zu channels off by one, %zu by more; %zu lit; %zu changed noon to evening\n", v.width,
+              v.height, off_by_one, a.rgb.size(), worse, lit, changed);
+  EXPECT_EQ(worse, 0u);
+  EXPECT_LT(off_by_one, a.rgb.size() / 1000);
+  EXPECT_GT(lit, a.rgb.size() / 50);  // the windows are in view and lit
+  // Noon and evening: a different sun lights different windows.
+  EXPECT_GT(changed, lit / 10) << "changed " << changed << " of " << lit << " lit channels";
+}
+
+TEST_F(GuiWindow, ScriptedScrubbingGivesTheExpectedSequenceOfTimes) {
+  write("scrub.txt",
+        "time 06:00\n"
+        "step 1 h\n"
+        "step -1 min\n"
+        "scrub 6 8 5\n"
+        "date 2026-03-29\n"  // spring forward in Prague: 23 h
+        "time 12:00\n"
+        "day 1\n"
+        "speed 60\n"
+        "play\n"
+        "wait 2\n"
+        "pause\n"
+        "site tromso\n"
+        "fidelity draft\n"
+        "optics paper\n"
+        "quit\n");
+  const Result r = vitrail("gui --time 2026-06-21T12:00 --exposure -10 --script scrub.txt");
+  expect_clean(r);
+  std::vector<std::string> times;
+  const std::regex line("script:\\d+: [^|]*\\| (\\S+)");
+  for (std::sregex_iterator it(r.out.begin(), r.out.end(), line), end; it != end; ++it) times.push_back((*it)[1]);
+  const std::vector<std::string> expected = {
+      "2026-06-21T06:00:00+02:00", "2026-06-21T07:00:00+02:00", "2026-06-21T06:59:00+02:00",
+      // the scrub: one step a frame
+      "2026-06-21T06:00:00+02:00", "2026-06-21T06:30:00+02:00", "2026-06-21T07:00:00+02:00", "2026-06-21T07:30:00+02:00",
+      "2026-06-21T08:00:00+02:00",
+      "2026-03-29T08:00:00+02:00", "2026-03-29T12:00:00+02:00", "2026-01-01T12:00:00+01:00",
+      "2026-01-01T12:00:00+01:00",  // speed
+      "2026-01-01T12:00:00+01:00",  // play (logged before the frame advances)
+      "2026-01-01T12:02:00+01:00",  // wait: one frame at 60 min/s and 1/30 s a frame = 2 min
+      "2026-01-01T12:08:00+01:00",  // pause, two waited frames and its own later
+      "2026-01-01T12:08:00+01:00",  // the same local time at Tromsø (same zone offset)
+      "2026-01-01T12:08:00+01:00", "2026-01-01T12:08:00+01:00", "2026-01-01T12:08:00+01:00"};
+  EXPECT_EQ(times, expected) << r.out;
+}
+
+TEST_F(GuiWindow, HoverShowsThePaneAndClickPinsIt) {
+  write("pin.txt",
+        "time 18:00\n"
+        "hover 5 5\n"  // the dark enclosure in the viewport's corner
+        "hover west-rose/center\n"
+        "click\n"
+        "wait 1\n"
+        "screenshot pinned.png\n"
+        "quit\n");
+  const Result r = vitrail("gui --time 2026-06-21T12:00 --script pin.txt");
+  expect_clean(r);
+  EXPECT_NE(r.out.find("hover 5 5 | 2026-06-21T18:00:00+02:00 | no pane"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| pane west-rose/center at"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| pinned west-rose/center"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("screenshot pinned.png: 1280x720"), std::string::npos) << r.out;
+  EXPECT_EQ(vitrail::testing::decode_png(dir_ / "pinned.png").width, 1280);
+}
+
+TEST_F(GuiWindow, ExportThisDayRunsInTheBackground) {
+  write("export.txt",
+        "date 2026-06-21\n"
+        "site sainte-chapelle\n"
+        "export day 120\n"
+        "wait-export\n"
+        "quit\n");
+  const Result r = vitrail("gui --time 2026-06-21T12:00 --exposure -10 --script export.txt");
+  expect_clean(r);
+  EXPECT_NE(r.out.find("script: exported to day"), std::string::npos) << r.out;
+  std::ifstream manifest(dir_ / "day" / "manifest.json");
+  std::stringstream m;
+  m << manifest.rdbuf();
+  EXPECT_NE(m.str().find("\"complete\": true"), std::string::npos) << m.str();
+  EXPECT_NE(m.str().find("Sainte-Chapelle"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir_ / "day" / "panes.csv"));
+  std::size_t pngs = 0;
+  for (const auto& e : fs::directory_iterator(dir_ / "day" / "frames")) pngs += e.path().extension() == ".png";
+  EXPECT_GE(pngs, 8u);  // sunrise − 1 h .. sunset + 1 h at 2 h steps
+  // The window kept drawing while the export ran.
+  std::smatch frames;
+  ASSERT_TRUE(std::regex_search(r.out, frames, std::regex("frame time: (\\d+) frames"))) << r.out;
+  EXPECT_GT(std::stoi(frames[1]), 10);
+}
+
+}  // namespace
+}  // namespace vitrail
