@@ -18,11 +18,16 @@ target_link_libraries(test_gui_window PRIVATE vitrail_test_support vitrail_core 
 target_compile_definitions(test_gui_window PRIVATE VITRAIL_EXE="$<TARGET_FILE:vitrail>"
                            VITRAIL_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")
 add_dependencies(test_gui_window vitrail)
+# Under the sanitizers (asan preset) the spawned `vitrail gui` runs without LeakSanitizer: its stop-the-world
+# tracer crashes on Mesa's GLX/llvmpipe threads ("Tracer caught signal 11"), and what it does report are
+# 56-byte blocks it cannot trace past Mesa's frames. ASan and UBSan stay on; the GUI's own logic is
+# leak-checked in test_gui_model.
+set(gui_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME gui.window COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x900x24" $<TARGET_FILE:test_gui_window>)
-  set_tests_properties(gui.window PROPERTIES FAIL_REGULAR_EXPRESSION "SKIPPED" TIMEOUT 900)
+  set_tests_properties(gui.window PROPERTIES FAIL_REGULAR_EXPRESSION "SKIPPED" TIMEOUT 900 ENVIRONMENT "${gui_env}")
 else()
   add_test(NAME gui.window COMMAND test_gui_window)
-  set_tests_properties(gui.window PROPERTIES TIMEOUT 900)
+  set_tests_properties(gui.window PROPERTIES TIMEOUT 900 ENVIRONMENT "${gui_env}")
 endif()

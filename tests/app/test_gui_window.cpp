@@ -9,7 +9,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -72,13 +71,25 @@ struct Viewport {
   int x = 0, y = 0, width = 0, height = 0;
 };
 
+// No <regex>: GCC 12 warns inside it under -O1 with the sanitizers.
 Viewport viewport_of(const std::string& out) {
-  std::smatch m;
   Viewport v;
-  if (std::regex_search(out, m, std::regex("viewport (\\d+) (\\d+) (\\d+) (\\d+)"))) {
-    v = {std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3]), std::stoi(m[4])};
-  }
+  const std::size_t at = out.find("viewport ");
+  if (at != std::string::npos) std::sscanf(out.c_str() + at, "viewport %d %d %d %d", &v.x, &v.y, &v.width, &v.height);
   return v;
+}
+
+// The instant each "script:LINE: ACTION | INSTANT ..." line of the log shows.
+std::vector<std::string> script_times(const std::string& out) {
+  std::vector<std::string> times;
+  std::istringstream in(out);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("script:", 0) != 0) continue;
+    const std::size_t bar = line.find(" | ");
+    if (bar == std::string::npos) continue;
+    times.push_back(line.substr(bar + 3, line.find(' ', bar + 3) - (bar + 3)));
+  }
+  return times;
 }
 
 // The viewport rectangle of a screenshot.
@@ -149,9 +160,7 @@ TEST_F(GuiWindow, ScriptedScrubbingGivesTheExpectedSequenceOfTimes) {
         "quit\n");
   const Result r = vitrail("gui --time 2026-06-21T12:00 --exposure -10 --script scrub.txt");
   expect_clean(r);
-  std::vector<std::string> times;
-  const std::regex line("script:\\d+: [^|]*\\| (\\S+)");
-  for (std::sregex_iterator it(r.out.begin(), r.out.end(), line), end; it != end; ++it) times.push_back((*it)[1]);
+  const std::vector<std::string> times = script_times(r.out);
   const std::vector<std::string> expected = {
       "2026-06-21T06:00:00+02:00", "2026-06-21T07:00:00+02:00", "2026-06-21T06:59:00+02:00",
       // the scrub: one step a frame
@@ -205,9 +214,9 @@ TEST_F(GuiWindow, ExportThisDayRunsInTheBackground) {
   for (const auto& e : fs::directory_iterator(dir_ / "day" / "frames")) pngs += e.path().extension() == ".png";
   EXPECT_GE(pngs, 8u);  // sunrise − 1 h .. sunset + 1 h at 2 h steps
   // The window kept drawing while the export ran.
-  std::smatch frames;
-  ASSERT_TRUE(std::regex_search(r.out, frames, std::regex("frame time: (\\d+) frames"))) << r.out;
-  EXPECT_GT(std::stoi(frames[1]), 10);
+  const std::size_t at = r.out.find("frame time: ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_GT(std::atoi(r.out.c_str() + at + 12), 10);
 }
 
 }  // namespace
