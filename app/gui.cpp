@@ -498,6 +498,8 @@ void GuiApp::run_script() {
           timeline_->step(act.by);
         } else if constexpr (std::is_same_v<T, a::Play>) {
           timeline_->set_playing(act.on.value_or(!timeline_->playing()));
+        } else if constexpr (std::is_same_v<T, a::Key>) {
+          gui::press(*timeline_, act.key, act.shift);
         } else if constexpr (std::is_same_v<T, a::Speed>) {
           timeline_->set_speed(act.minutes_per_second);
         } else if constexpr (std::is_same_v<T, a::Scrub>) {
@@ -609,15 +611,12 @@ void GuiApp::handle_viewport_input() {
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 4.0f) pin(hovered_);
   }
   if (!io.WantCaptureKeyboard) {
-    const auto pressed = [](ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key)); };
-    const Microseconds minute = std::chrono::minutes{io.KeyShift ? 10 : 1}, hour = std::chrono::hours{1};
-    if (pressed(ImGuiKey_Space)) timeline_->set_playing(!timeline_->playing());
-    if (pressed(ImGuiKey_RightArrow)) timeline_->step(minute);
-    if (pressed(ImGuiKey_LeftArrow)) timeline_->step(-minute);
-    if (pressed(ImGuiKey_UpArrow)) timeline_->step(hour);
-    if (pressed(ImGuiKey_DownArrow)) timeline_->step(-hour);
-    if (pressed(ImGuiKey_PageUp)) timeline_->set_date(next_day(timeline_->date()));
-    if (pressed(ImGuiKey_PageDown)) timeline_->set_date(civil_from_days(days_from_civil(timeline_->date()) - date::days{1}));
+    const std::pair<ImGuiKey, gui::GuiKey> keys[] = {
+        {ImGuiKey_Space, gui::GuiKey::space},   {ImGuiKey_LeftArrow, gui::GuiKey::left}, {ImGuiKey_RightArrow, gui::GuiKey::right},
+        {ImGuiKey_UpArrow, gui::GuiKey::up},    {ImGuiKey_DownArrow, gui::GuiKey::down}, {ImGuiKey_PageUp, gui::GuiKey::page_up},
+        {ImGuiKey_PageDown, gui::GuiKey::page_down}};
+    for (const auto& [imgui_key, key] : keys)
+      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(imgui_key))) gui::press(*timeline_, key, io.KeyShift);
   }
 }
 

@@ -76,6 +76,19 @@ void Timeline::advance(double real_seconds) {
   now_ = t;
 }
 
+void press(Timeline& t, GuiKey key, bool shift) {
+  const Microseconds minute = std::chrono::minutes{shift ? 10 : 1}, hour = std::chrono::hours{1};
+  switch (key) {
+    case GuiKey::space: t.set_playing(!t.playing()); break;
+    case GuiKey::right: t.step(minute); break;
+    case GuiKey::left: t.step(-minute); break;
+    case GuiKey::up: t.step(hour); break;
+    case GuiKey::down: t.step(-hour); break;
+    case GuiKey::page_up: t.set_date(next_day(t.date())); break;
+    case GuiKey::page_down: t.set_date(civil_from_days(days_from_civil(t.date()) - date::days{1})); break;
+  }
+}
+
 int days_in_year(int year) {
   return static_cast<int>((days_from_civil({year + 1, 1, 1}) - days_from_civil({year, 1, 1})).count());
 }
@@ -218,7 +231,7 @@ struct LineParser {
 };
 
 const std::vector<std::string>& verbs() {
-  static const std::vector<std::string> v = {"time", "date", "day", "step", "play", "pause", "toggle-play", "speed",
+  static const std::vector<std::string> v = {"time", "date", "day", "step", "play", "pause", "toggle-play", "key", "speed",
                                              "scrub", "hover", "click", "unpin", "site", "fidelity", "optics",
                                              "exposure", "orbit", "zoom", "reset-view", "wait", "screenshot", "export",
                                              "wait-export", "quit"};
@@ -264,6 +277,18 @@ Action parse_action(const LineParser& p) {
   if (verb == "play" || verb == "pause" || verb == "toggle-play") {
     p.arity(0, 0, "no arguments");
     return action::Play{verb == "play" ? std::optional(true) : verb == "pause" ? std::optional(false) : std::nullopt};
+  }
+  if (verb == "key") {
+    p.arity(1, 1, "[shift+]space|left|right|up|down|pageup|pagedown");
+    std::string name = p.words[1];
+    const bool shift = name.rfind("shift+", 0) == 0;
+    if (shift) name = name.substr(6);
+    const std::pair<const char*, GuiKey> keys[] = {{"space", GuiKey::space}, {"left", GuiKey::left}, {"right", GuiKey::right},
+                                                   {"up", GuiKey::up}, {"down", GuiKey::down}, {"pageup", GuiKey::page_up},
+                                                   {"pagedown", GuiKey::page_down}};
+    for (const auto& [n, k] : keys)
+      if (name == n) return action::Key{k, shift};
+    p.fail("key '" + p.words[1] + "': expected [shift+]space, left, right, up, down, pageup or pagedown");
   }
   if (verb == "speed") {
     p.arity(1, 1, "simulated minutes per second, 0.1..1440");

@@ -61,6 +61,12 @@ private:
   double speed_ = 10;
 };
 
+/// The keys the viewport answers to.
+enum class GuiKey { space, left, right, up, down, page_up, page_down };
+/// What a key does to the timeline: Space play/pause, ←/→ ∓1 min (10 min with Shift), ↑/↓ ±1 h,
+/// Page Up/Down ±1 day.
+void press(Timeline& timeline, GuiKey key, bool shift);
+
 /// Day of year (1 = January 1st) and its inverse within the same year (clamped to the year's length).
 int day_of_year(CivilDate d);
 CivilDate date_of_day_of_year(int year, int day);
@@ -116,6 +122,8 @@ struct SetDate { CivilDate date; };                          ///< date YYYY-MM-D
 struct SetDayOfYear { int day; };                            ///< day N
 struct Step { Microseconds by; };                            ///< step ±N min|h (the arrow keys)
 struct Play { std::optional<bool> on; };                     ///< play | pause | toggle-play
+/// key [shift+]space|left|right|up|down|pageup|pagedown: the keyboard's bindings (docs/gui.md)
+struct Key { GuiKey key; bool shift = false; };
 struct Speed { double minutes_per_second; };                 ///< speed X
 struct Scrub { double from_h, to_h; int frames; };           ///< scrub H1 H2 FRAMES (a drag, one step a frame)
 struct Hover { std::optional<std::string> pane; int x = -1, y = -1; };  ///< hover PANE | hover X Y
@@ -135,7 +143,7 @@ struct WaitExport {};                                        ///< wait-export (u
 struct Quit {};                                              ///< quit
 }  // namespace action
 
-using Action = std::variant<action::SetTime, action::SetDate, action::SetDayOfYear, action::Step, action::Play,
+using Action = std::variant<action::SetTime, action::SetDate, action::SetDayOfYear, action::Step, action::Play, action::Key,
                             action::Speed, action::Scrub, action::Hover, action::Click, action::Unpin, action::Site,
                             action::FidelityPreset, action::Optics, action::Exposure, action::Orbit, action::Zoom,
                             action::ResetView, action::Wait, action::Screenshot, action::Export, action::WaitExport,

@@ -75,6 +75,27 @@ TEST(Timeline, PlaybackAdvancesBySpeedAndLoopsOverTheDay) {
   EXPECT_DOUBLE_EQ(t.speed_min_per_s(), 1440.0);
 }
 
+TEST(Timeline, KeysStepThePlayAndTheDays) {
+  const Zone prague = Zone::parse("Europe/Prague");
+  Timeline t(prague, at("2026-06-21T12:00", prague));
+  press(t, GuiKey::space, false);
+  EXPECT_TRUE(t.playing());
+  press(t, GuiKey::right, false);  // a step pauses
+  EXPECT_FALSE(t.playing());
+  EXPECT_EQ(local(t), "2026-06-21T12:01:00+02:00");
+  press(t, GuiKey::left, true);
+  EXPECT_EQ(local(t), "2026-06-21T11:51:00+02:00");
+  press(t, GuiKey::up, false);
+  press(t, GuiKey::up, false);
+  press(t, GuiKey::down, false);
+  EXPECT_EQ(local(t), "2026-06-21T12:51:00+02:00");
+  press(t, GuiKey::page_up, false);
+  EXPECT_EQ(local(t), "2026-06-22T12:51:00+02:00");
+  press(t, GuiKey::page_down, false);
+  press(t, GuiKey::page_down, false);
+  EXPECT_EQ(local(t), "2026-06-20T12:51:00+02:00");
+}
+
 TEST(Timeline, DaysOfTheYear) {
   EXPECT_EQ(day_of_year({2024, 12, 31}), 366);
   EXPECT_EQ(day_of_year({2026, 3, 1}), 60);
@@ -191,6 +212,7 @@ step 10 min
 play
 pause
 toggle-play
+key shift+right
 speed 60
 scrub 6 20 120
 hover west-rose/center
@@ -214,8 +236,12 @@ export out-dir
 wait-export
 quit
 )";
-  const std::vector<ScriptLine> lines = parse_script(text, "s.txt");
-  ASSERT_EQ(lines.size(), 31u);
+  std::vector<ScriptLine> lines = parse_script(text, "s.txt");
+  ASSERT_EQ(lines.size(), 32u);
+  const action::Key key = std::get<action::Key>(lines[9].action);
+  EXPECT_EQ(key.key, GuiKey::right);
+  EXPECT_TRUE(key.shift);
+  lines.erase(lines.begin() + 9);  // the indices below are those without it
   EXPECT_EQ(lines[0].line, 2);
   EXPECT_EQ(std::get<action::SetTime>(lines[0].action).since_midnight, minutes{6 * 60 + 30});
   EXPECT_EQ(std::get<action::SetTime>(lines[1].action).since_midnight, std::chrono::seconds{(17 * 60 + 45) * 60 + 30});
@@ -266,6 +292,7 @@ TEST(Script, ErrorsNameTheFileLineAndWhy) {
   EXPECT_NE(message("fidelity fast").find("bad.txt:1: "), std::string::npos);
   EXPECT_NE(message("site nowhere").find("bad.txt:1: unknown site 'nowhere'"), std::string::npos);
   EXPECT_EQ(message("play now"), "bad.txt:1: 'play' takes no arguments");
+  EXPECT_EQ(message("key ctrl+x"), "bad.txt:1: key 'ctrl+x': expected [shift+]space, left, right, up, down, pageup or pagedown");
   EXPECT_EQ(message("# only comments\n   \n"), "(no error)");
 }
 

@@ -154,6 +154,10 @@ TEST_F(GuiWindow, ScriptedScrubbingGivesTheExpectedSequenceOfTimes) {
         "play\n"
         "wait 2\n"
         "pause\n"
+        "key right\n"
+        "key shift+left\n"
+        "key up\n"
+        "key pagedown\n"
         "site tromso\n"
         "fidelity draft\n"
         "optics paper\n"
@@ -171,8 +175,10 @@ TEST_F(GuiWindow, ScriptedScrubbingGivesTheExpectedSequenceOfTimes) {
       "2026-01-01T12:00:00+01:00",  // play (logged before the frame advances)
       "2026-01-01T12:02:00+01:00",  // wait: one frame at 60 min/s and 1/30 s a frame = 2 min
       "2026-01-01T12:08:00+01:00",  // pause, two waited frames and its own later
-      "2026-01-01T12:08:00+01:00",  // the same local time at Tromsø (same zone offset)
-      "2026-01-01T12:08:00+01:00", "2026-01-01T12:08:00+01:00", "2026-01-01T12:08:00+01:00"};
+      "2026-01-01T12:09:00+01:00", "2026-01-01T11:59:00+01:00", "2026-01-01T12:59:00+01:00",  // the keys
+      "2025-12-31T12:59:00+01:00",  // Page Down: the day before
+      "2025-12-31T12:59:00+01:00",  // the same local time at Tromsø (same zone offset)
+      "2025-12-31T12:59:00+01:00", "2025-12-31T12:59:00+01:00", "2025-12-31T12:59:00+01:00"};
   EXPECT_EQ(times, expected) << r.out;
 }
 
@@ -192,6 +198,29 @@ TEST_F(GuiWindow, HoverShowsThePaneAndClickPinsIt) {
   EXPECT_NE(r.out.find("| pinned west-rose/center"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("screenshot pinned.png: 1280x720"), std::string::npos) << r.out;
   EXPECT_EQ(vitrail::testing::decode_png(dir_ / "pinned.png").width, 1280);
+}
+
+TEST_F(GuiWindow, OrbitAndZoomMoveTheViewAndResetRestoresIt) {
+  write("view.txt",
+        "time 18:00\n"
+        "screenshot a.png\n"
+        "orbit 25 5\n"
+        "zoom 0.7\n"
+        "screenshot b.png\n"
+        "reset-view\n"
+        "screenshot c.png\n"
+        "quit\n");
+  const Result r = vitrail("gui --time 2026-06-21T12:00 --exposure -10 --script view.txt");
+  expect_clean(r);
+  const Viewport v = viewport_of(r.out);
+  ASSERT_GT(v.width, 100) << r.out;
+  const auto a = crop(vitrail::testing::decode_png(dir_ / "a.png"), v), b = crop(vitrail::testing::decode_png(dir_ / "b.png"), v),
+             c = crop(vitrail::testing::decode_png(dir_ / "c.png"), v);
+  ASSERT_EQ(a.rgb.size(), b.rgb.size());
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) moved += a.rgb[i] != b.rgb[i];
+  EXPECT_GT(moved, a.rgb.size() / 50);
+  EXPECT_TRUE(a.rgb == c.rgb);
 }
 
 TEST_F(GuiWindow, ExportThisDayRunsInTheBackground) {
