@@ -925,7 +925,7 @@ void GuiApp::draw_pane_plot(ImVec2 size) {
   const double peak = std::max(day_->peak(i), 1e-9);
   const std::size_t at_peak = static_cast<std::size_t>(std::max_element(v.begin(), v.end()) - v.begin());
   const Instant t_peak = day_->day.begin + Microseconds{std::llround(day_->hours[at_peak] * 3.6e9)};
-  ImGui::Text("%s (%s): peak %.4g cd/m2 at %s", p.id.c_str(), p.glass.c_str(), peak,
+  ImGui::Text("%s (%s) peak %.3g cd/m2 %s", p.id.c_str(), p.glass.c_str(), peak,
               format_local_clock(t_peak, timeline_->zone(), false).c_str());
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   const ImVec2 s(size.x, size.y - ImGui::GetTextLineHeightWithSpacing() - 4);
@@ -1051,7 +1051,10 @@ void GuiApp::run() {
     const double ms = 1e3 * seconds(Clock::now() - t0);
     frame_ms_.push_back(ms);
     if (relit_this_frame_) relit_ms_.push_back(ms);
-    shown_ms_ = shown_ms_ == 0 ? ms : 0.9 * shown_ms_ + 0.1 * ms;
+    // The status line: the median of the last 30 frames (one slow frame, a rebuild, does not stick).
+    std::vector<double> recent(frame_ms_.end() - static_cast<std::ptrdiff_t>(std::min<std::size_t>(30, frame_ms_.size())), frame_ms_.end());
+    std::nth_element(recent.begin(), recent.begin() + static_cast<std::ptrdiff_t>(recent.size() / 2), recent.end());
+    shown_ms_ = recent[recent.size() / 2];
   }
   export_.wait();
 
