@@ -456,6 +456,7 @@ TimelapseOptions GuiApp::export_options(const std::string& dir) const {
   t.site = scene_.site;
   t.camera = camera_;
   t.jobs = 1;  // leave the other core to the GUI
+  t.resume = true;  // an export stopped by Cancel (or by closing the window) continues into the same folder
   return t;
 }
 
@@ -884,6 +885,7 @@ void GuiApp::draw_compass(float size) {
     const ImVec2 q = at(az, -10);
     dl->AddText(ImVec2(q.x - 3, q.y - 7), IM_COL32(220, 220, 220, 255), label);
   }
+  if (scene_.windows.empty()) return;
   // Window facings (outward normals): the sun shines in when it is on that side.
   const int focus_pane = hovered_ >= 0 ? hovered_ : pinned_;
   const int focus = focus_pane >= 0 ? scene_.panes[static_cast<std::size_t>(focus_pane)].window : 0;
@@ -1055,6 +1057,10 @@ void GuiApp::run() {
     std::vector<double> recent(frame_ms_.end() - static_cast<std::ptrdiff_t>(std::min<std::size_t>(30, frame_ms_.size())), frame_ms_.end());
     std::nth_element(recent.begin(), recent.begin() + static_cast<std::ptrdiff_t>(recent.size() / 2), recent.end());
     shown_ms_ = recent[recent.size() / 2];
+  }
+  if (export_.running()) {
+    std::fprintf(stderr, "vitrail: note: the export was cancelled; export into the same folder again to continue it\n");
+    export_.cancel();
   }
   export_.wait();
 

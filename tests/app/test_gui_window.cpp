@@ -248,5 +248,24 @@ TEST_F(GuiWindow, ExportThisDayRunsInTheBackground) {
   EXPECT_GT(std::atoi(r.out.c_str() + at + 12), 10);
 }
 
+TEST_F(GuiWindow, ClosingCancelsAnExportAndExportingAgainContinuesIt) {
+  write("start.txt", "export day 60\nquit\n");
+  const Result first = vitrail("gui --time 2026-06-21T12:00 --exposure -10 --script start.txt");
+  expect_clean(first);
+  EXPECT_NE(first.err.find("the export was cancelled"), std::string::npos) << first.err;
+  std::ifstream m1(dir_ / "day" / "manifest.json");
+  std::stringstream a;
+  a << m1.rdbuf();
+  EXPECT_NE(a.str().find("\"complete\": false"), std::string::npos) << a.str();
+
+  write("again.txt", "export day 60\nwait-export\nquit\n");
+  const Result again = vitrail("gui --time 2026-06-21T12:00 --exposure -10 --script again.txt");
+  expect_clean(again);
+  std::ifstream m2(dir_ / "day" / "manifest.json");
+  std::stringstream b;
+  b << m2.rdbuf();
+  EXPECT_NE(b.str().find("\"complete\": true"), std::string::npos) << b.str();
+}
+
 }  // namespace
 }  // namespace vitrail
