@@ -1,6 +1,6 @@
 // `vitrail gui` in a real window (ctest runs this binary under xvfb-run, tests/app/CMakeLists.txt): it
 // starts, renders the time the script sets, its viewport shows the pixels of `vitrail render`, noon and
-// evening differ there, hovering and clicking pick the pane under the mouse, "Export this day" runs in
+// sunset differ there, hovering and clicking pick the pane under the mouse, "Export this day" runs in
 // the background, and the GL reports no error.
 #include <sys/wait.h>
 #include <unistd.h>
@@ -103,12 +103,12 @@ vitrail::testing::DecodedPng crop(const vitrail::testing::DecodedPng& png, const
   return out;
 }
 
-TEST_F(GuiWindow, ViewportShowsWhatRenderWritesAndNoonDiffersFromEvening) {
+TEST_F(GuiWindow, ViewportShowsWhatRenderWritesAndNoonDiffersFromSunset) {
   const std::string common = " --exposure -10 --quit-after-frames 3 --width 1280 --height 720";
   const Result noon = vitrail("gui --time 2026-06-21T12:00" + common + " --screenshot noon.png");
   expect_clean(noon);
-  const Result evening = vitrail("gui --time 2026-06-21T20:45" + common + " --screenshot evening.png");
-  expect_clean(evening);
+  const Result sunset = vitrail("gui --time 2026-06-21T21:15" + common + " --screenshot sunset.png");
+  expect_clean(sunset);
   const Viewport v = viewport_of(noon.out);
   ASSERT_GT(v.width, 100) << noon.out;
   ASSERT_GT(v.height, 100) << noon.out;
@@ -116,7 +116,7 @@ TEST_F(GuiWindow, ViewportShowsWhatRenderWritesAndNoonDiffersFromEvening) {
                              " --height " + std::to_string(v.height));
   ASSERT_EQ(render.rc, 0) << render.err;
 
-  const vitrail::testing::DecodedPng shot = vitrail::testing::decode_png(dir_ / "noon.png"), late = vitrail::testing::decode_png(dir_ / "evening.png"),
+  const vitrail::testing::DecodedPng shot = vitrail::testing::decode_png(dir_ / "noon.png"), late = vitrail::testing::decode_png(dir_ / "sunset.png"),
                             reference = vitrail::testing::decode_png(dir_ / "render.png");
   ASSERT_EQ(shot.width, 1280);
   ASSERT_EQ(shot.height, 720);
@@ -132,12 +132,12 @@ TEST_F(GuiWindow, ViewportShowsWhatRenderWritesAndNoonDiffersFromEvening) {
     lit += reference.rgb[i] > 0;
     changed += std::abs(int(a.rgb[i]) - int(b.rgb[i])) > 8;
   }
-  std::printf("viewport %dx%d: %zu of %zu channels off by one, %zu by more; %zu lit; %zu changed noon to evening\n", v.width,
+  std::printf("viewport %dx%d: %zu of %zu channels off by one, %zu by more; %zu lit; %zu changed noon to sunset\n", v.width,
               v.height, off_by_one, a.rgb.size(), worse, lit, changed);
   EXPECT_EQ(worse, 0u);
   EXPECT_LT(off_by_one, a.rgb.size() / 1000);
   EXPECT_GT(lit, a.rgb.size() / 50);  // the windows are in view and lit
-  // Noon and evening: a different sun lights different windows.
+  // Noon and sunset (21:15:50 in Prague on the solstice): a different sun lights different windows.
   EXPECT_GT(changed, lit / 10) << "changed " << changed << " of " << lit << " lit channels";
 }
 
