@@ -5,6 +5,9 @@ add_executable(vitrail
   cmd_glass.cpp
   cmd_gui.cpp
   gui.cpp
+  gui_panels.cpp
+  gui_script.cpp
+  gui_workers.cpp
   cmd_inspect.cpp
   cmd_occlusion.cpp
   cmd_render.cpp
