@@ -27,6 +27,7 @@
 #include "app/gui_model.h"
 #include "app/gui_workers.h"
 #include "app/timelapse.h"
+#include "core/error.h"
 #include "core/series.h"
 
 namespace vitrail::app::gui {
@@ -124,6 +125,17 @@ private:
   float fb_scale_ = 1;
   int hovered_ = -1, pinned_ = -1;
   std::string site_error_;
+  std::string ui_error_;  // the last refused action (a date the zone skips), on the status line
+  /// Runs a UI action; an InputError it throws (bad input typed or clicked) lands on the status line.
+  template <class F>
+  void guarded(F&& action) {
+    try {
+      action();
+      ui_error_.clear();
+    } catch (const InputError& e) {
+      ui_error_ = e.what();
+    }
+  }
   // Custom site entry.
   double custom_lat_ = 0, custom_lon_ = 0, custom_elev_ = 0;
   std::string custom_zone_ = "UTC";

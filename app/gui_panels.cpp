@@ -43,7 +43,7 @@ void GuiApp::handle_viewport_input() {
         {ImGuiKey_UpArrow, GuiKey::up},    {ImGuiKey_DownArrow, GuiKey::down}, {ImGuiKey_PageUp, GuiKey::page_up},
         {ImGuiKey_PageDown, GuiKey::page_down}};
     for (const auto& [imgui_key, key] : keys)
-      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(imgui_key))) press(*timeline_, key, io.KeyShift);
+      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(imgui_key))) guarded([&] { press(*timeline_, key, io.KeyShift); });
   }
 }
 
@@ -216,20 +216,17 @@ void GuiApp::draw_bottom_panel() {
   std::string date_text = format_date(timeline_->date());
   ImGui::SetNextItemWidth(110);
   if (ImGui::InputText("date", &date_text, ImGuiInputTextFlags_EnterReturnsTrue)) {
-    try {
-      timeline_->set_date(parse_date(date_text));
-    } catch (const InputError&) {  // the field shows the shown date again
-    }
+    guarded([&] { timeline_->set_date(parse_date(date_text)); });  // on an error the field shows the date again
   }
   ImGui::SameLine();
-  if (ImGui::Button("-1 day")) timeline_->set_date(civil_from_days(days_from_civil(timeline_->date()) - date::days{1}));
+  if (ImGui::Button("-1 day")) guarded([&] { press(*timeline_, GuiKey::page_down, false); });
   ImGui::SameLine();
-  if (ImGui::Button("+1 day")) timeline_->set_date(next_day(timeline_->date()));
+  if (ImGui::Button("+1 day")) guarded([&] { press(*timeline_, GuiKey::page_up, false); });
   ImGui::SameLine();
   int doy = day_of_year(timeline_->date());
   ImGui::SetNextItemWidth(-80);
   if (ImGui::SliderInt("day of year", &doy, 1, days_in_year(timeline_->date().year)))
-    timeline_->set_date(date_of_day_of_year(timeline_->date().year, doy));
+    guarded([&] { timeline_->set_date(date_of_day_of_year(timeline_->date().year, doy)); });
   ImGui::EndChild();
   ImGui::SameLine();
   ImGui::BeginChild("plot", ImVec2(plot_width, child_height));
@@ -240,6 +237,10 @@ void GuiApp::draw_bottom_panel() {
   ImGui::Separator();
   const Instant t = timeline_->now();
   const SolarPosition& sun = frame_ ? frame_->sun : SolarPosition{};
+  if (!ui_error_.empty()) {
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", ui_error_.c_str());
+    ImGui::SameLine();
+  }
   ImGui::Text("%s  |  UTC %s  |  %s  |  sun azimuth %.2f deg, elevation %.2f deg  |  %.1f ms/frame%s",
               format_iso8601(t, timeline_->zone()).c_str(), format_iso8601(t, Zone::utc()).c_str(), timeline_->zone().name().c_str(),
               sun.azimuth_deg, sun.elevation_deg, shown_ms_, series_worker_.busy() ? "  |  computing the day..." : "");

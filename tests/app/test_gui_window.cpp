@@ -248,6 +248,15 @@ TEST_F(GuiWindow, ExportThisDayRunsInTheBackground) {
   EXPECT_GT(std::atoi(r.out.c_str() + at + 12), 10);
 }
 
+TEST_F(GuiWindow, AnActionTheGuiRefusesNamesItsScriptLine) {
+  // Samoa skipped 2011-12-30 (it moved west of the dateline): Page Up from the 29th has nowhere to go.
+  write("apia.txt", "site -13.8,-171.75,Pacific/Apia\ndate 2011-12-29\nkey pageup\nquit\n");
+  const Result r = vitrail("gui --time 2011-12-29T12:00Z --script apia.txt --screenshot never.png");
+  EXPECT_EQ(r.rc, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("apia.txt:3: date 2011-12-30 does not exist in Pacific/Apia"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "never.png"));
+}
+
 TEST_F(GuiWindow, ClosingCancelsAnExportAndExportingAgainContinuesIt) {
   write("start.txt", "export day 60\nquit\n");
   const Result first = vitrail("gui --time 2026-06-21T12:00 --exposure -10 --script start.txt");
