@@ -26,6 +26,13 @@ struct Result {
   std::string out, err;
 };
 
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 class GuiWindow : public ::testing::Test {
 protected:
   void SetUp() override {
@@ -49,10 +56,7 @@ protected:
     for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) r.out.append(buf, n);
     const int status = ::pclose(pipe);
     r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream e(err);
-    std::stringstream ss;
-    ss << e.rdbuf();
-    r.err = ss.str();
+    r.err = read_text(err);
     return r;
   }
   fs::path write(const std::string& name, const std::string& text) const {
@@ -233,11 +237,9 @@ TEST_F(GuiWindow, ExportThisDayRunsInTheBackground) {
   const Result r = vitrail("gui --time 2026-06-21T12:00 --exposure -10 --script export.txt");
   expect_clean(r);
   EXPECT_NE(r.out.find("script: exported to day"), std::string::npos) << r.out;
-  std::ifstream manifest(dir_ / "day" / "manifest.json");
-  std::stringstream m;
-  m << manifest.rdbuf();
-  EXPECT_NE(m.str().find("\"complete\": true"), std::string::npos) << m.str();
-  EXPECT_NE(m.str().find("Sainte-Chapelle"), std::string::npos);
+  const std::string manifest = read_text(dir_ / "day" / "manifest.json");
+  EXPECT_NE(manifest.find("\"complete\": true"), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("Sainte-Chapelle"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir_ / "day" / "panes.csv"));
   std::size_t pngs = 0;
   for (const auto& e : fs::directory_iterator(dir_ / "day" / "frames")) pngs += e.path().extension() == ".png";
@@ -262,18 +264,14 @@ TEST_F(GuiWindow, ClosingCancelsAnExportAndExportingAgainContinuesIt) {
   const Result first = vitrail("gui --time 2026-06-21T12:00 --exposure -10 --script start.txt");
   expect_clean(first);
   EXPECT_NE(first.err.find("the export was cancelled"), std::string::npos) << first.err;
-  std::ifstream m1(dir_ / "day" / "manifest.json");
-  std::stringstream a;
-  a << m1.rdbuf();
-  EXPECT_NE(a.str().find("\"complete\": false"), std::string::npos) << a.str();
+  const std::string stopped = read_text(dir_ / "day" / "manifest.json");
+  EXPECT_NE(stopped.find("\"complete\": false"), std::string::npos) << stopped;
 
   write("again.txt", "export day 60\nwait-export\nquit\n");
   const Result again = vitrail("gui --time 2026-06-21T12:00 --exposure -10 --script again.txt");
   expect_clean(again);
-  std::ifstream m2(dir_ / "day" / "manifest.json");
-  std::stringstream b;
-  b << m2.rdbuf();
-  EXPECT_NE(b.str().find("\"complete\": true"), std::string::npos) << b.str();
+  const std::string finished = read_text(dir_ / "day" / "manifest.json");
+  EXPECT_NE(finished.find("\"complete\": true"), std::string::npos) << finished;
 }
 
 }  // namespace
