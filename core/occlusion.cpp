@@ -1,5 +1,6 @@
 #include "core/occlusion.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <functional>
@@ -163,6 +164,11 @@ Occlusion::Occlusion(const Scene& scene) : Occlusion(scene, scene.fidelity) {}
 Occlusion::Occlusion(const Scene& scene, const Fidelity& fidelity) : scene_(scene), fidelity_(fidelity) {
   fidelity_.validate();
   if (scene.building && scene.building->triangle_count() > 0) embree_ = std::make_unique<Embree>(*scene.building);
+  for (const Window& w : scene.windows) {
+    const auto same = std::find(sky_normals_.begin(), sky_normals_.end(), w.frame.n);
+    window_normal_.push_back(static_cast<std::size_t>(same - sky_normals_.begin()));
+    if (same == sky_normals_.end()) sky_normals_.push_back(w.frame.n);
+  }
   panes_.resize(scene.panes.size());
   const std::hash<std::string> hash;
   parallel_for(scene.panes.size(), [&](std::size_t i) {
@@ -252,17 +258,18 @@ PaneVisibility Occlusion::pane_visibility(const PaneData& pane, glm::dvec3 sun, 
 std::vector<PaneVisibility> Occlusion::evaluate(const Enu& sun_enu, const CieSky* sky) const {
   const glm::dvec3 sun = glm::normalize(to_vec(sun_enu));
   const std::vector<glm::dvec3> disk = sun_disk_directions(sun, fidelity_.sun_samples);
-  // The unobstructed sky illuminance depends only on the plane: once per window, not per pane.
-  std::vector<double> window_sky(scene_.windows.size(), 0.0);
+  // The unobstructed sky illuminance depends only on the plane: once per facing, not per pane or window.
+  std::vector<double> facing_sky(sky_normals_.size(), 0.0);
   if (sky) {
-    parallel_for(scene_.windows.size(), [&](std::size_t w) {
-      const glm::dvec3 n = scene_.windows[w].frame.n;
-      window_sky[w] = sky->illuminance(Enu{n.x, n.y, n.z}, kSkyQuadratureDefault);
+    parallel_for(sky_normals_.size(), [&](std::size_t k) {
+      const glm::dvec3 n = sky_normals_[k];
+      facing_sky[k] = sky->illuminance(Enu{n.x, n.y, n.z}, kSkyQuadratureDefault);
     });
   }
   std::vector<PaneVisibility> out(panes_.size());
   parallel_for(panes_.size(), [&](std::size_t i) {
-    out[i] = pane_visibility(panes_[i], sun, disk, sky, window_sky[static_cast<std::size_t>(scene_.panes[i].window)]);
+    const std::size_t window = static_cast<std::size_t>(scene_.panes[i].window);
+    out[i] = pane_visibility(panes_[i], sun, disk, sky, facing_sky[window_normal_[window]]);
   });
   return out;
 }

@@ -71,6 +71,10 @@ private:
   std::unique_ptr<Embree> embree_;
   std::vector<PaneData> panes_;
   std::uint64_t sky_rays_ = 0;
+  // The distinct window normals (windows of one facing share their unobstructed sky illuminance) and,
+  // per window, the index of its normal there.
+  std::vector<glm::dvec3> sky_normals_;
+  std::vector<std::size_t> window_normal_;
 };
 
 /// `count` stratified directions over the sun's disk around `sun` (unit), uniform in solid angle
