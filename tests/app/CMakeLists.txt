@@ -1,6 +1,6 @@
 # test_charts: the time-lapse charts (app/charts), no GPU needed.
 add_executable(test_charts test_charts.cpp)
-target_link_libraries(test_charts PRIVATE vitrail_charts GTest::gtest_main vitrail_options)
+target_link_libraries(test_charts PRIVATE vitrail_charts vitrail_test_support GTest::gtest_main vitrail_options)
 gtest_discover_tests(test_charts DISCOVERY_TIMEOUT 60)
 
 # test_gui_model: the GUI's rules without a window (app/gui_model).

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstring>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,20 +14,9 @@
 
 #include <gtest/gtest.h>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
-#pragma GCC diagnostic ignored "-Wpedantic"
-#pragma GCC diagnostic ignored "-Wimplicit-fallthrough"
-#pragma GCC diagnostic ignored "-Wunused-but-set-variable"
-#define STB_IMAGE_IMPLEMENTATION
-#include <stb/stb_image.h>
-#pragma GCC diagnostic pop
-
 #include "app/charts.h"
 #include "core/error.h"
+#include "tests/support/png_decode.h"
 
 namespace vitrail::app {
 namespace {
@@ -357,13 +347,11 @@ TEST(HeatmapPng, SizeFollowsPanesAndInstants) {
   c.hours.resize(5);
   const auto dir = fresh_dir("size");
   write_heatmap_png(dir / "h.png", c, constant_panes(c, {1, 2, 3}));
-  int w = 0, h = 0, n = 0;
-  unsigned char* data = stbi_load((dir / "h.png").c_str(), &w, &h, &n, 3);
-  ASSERT_NE(data, nullptr);
-  stbi_image_free(data);
-  EXPECT_EQ(w, 688);
-  EXPECT_EQ(h, 240);
-  EXPECT_EQ(n, 3);
+  const vitrail::testing::DecodedPng png = vitrail::testing::decode_png(dir / "h.png");
+  ASSERT_FALSE(png.rgb.empty());
+  EXPECT_EQ(png.width, 688);
+  EXPECT_EQ(png.height, 240);
+  EXPECT_EQ(png.channels, 3);
   std::filesystem::remove_all(dir);
 }
 
@@ -374,11 +362,11 @@ TEST(HeatmapPng, BrighterPixelsForMoreLightAndBlackForNone) {
   const auto panes = constant_panes(c, {1.0, 100.0, 1e4, 0.0});
   const auto dir = fresh_dir("bright");
   write_heatmap_png(dir / "h.png", c, panes);
-  int w = 0, h = 0, n = 0;
-  unsigned char* data = stbi_load((dir / "h.png").c_str(), &w, &h, &n, 3);
-  ASSERT_NE(data, nullptr);
+  const vitrail::testing::DecodedPng png = vitrail::testing::decode_png(dir / "h.png");
+  ASSERT_FALSE(png.rgb.empty());
   auto pixel = [&](int row, int col) {
-    const unsigned char* p = data + (static_cast<std::size_t>(40 + row * 16 + 8) * static_cast<std::size_t>(w) + 96 + col * 16 + 8) * 3;
+    const unsigned char* p =
+        png.rgb.data() + (static_cast<std::size_t>(40 + row * 16 + 8) * static_cast<std::size_t>(png.width) + 96 + col * 16 + 8) * 3;
     return std::vector<int>{p[0], p[1], p[2]};
   };
   auto luma = [](const std::vector<int>& p) { return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]; };
@@ -388,7 +376,6 @@ TEST(HeatmapPng, BrighterPixelsForMoreLightAndBlackForNone) {
   EXPECT_EQ(pixel(3, 2), (std::vector<int>{0, 0, 0}));
   EXPECT_LT(luma(pixel(0, 0)), luma(pixel(1, 0)));
   EXPECT_LT(luma(pixel(1, 4)), luma(pixel(2, 4)));
-  stbi_image_free(data);
   std::filesystem::remove_all(dir);
 }
 
@@ -399,12 +386,10 @@ TEST(HeatmapPng, NoInstantsOrNoLightStillWritesAChart) {
   c.hours.clear();
   write_heatmap_png(dir / "none.png", c, {});
   for (const char* name : {"night.png", "none.png"}) {
-    int w = 0, h = 0, n = 0;
-    unsigned char* data = stbi_load((dir / name).c_str(), &w, &h, &n, 3);
-    ASSERT_NE(data, nullptr) << name;
+    const vitrail::testing::DecodedPng png = vitrail::testing::decode_png(dir / name);
+    ASSERT_FALSE(png.rgb.empty()) << name;
     // 37 instants of 16 px: 592 px; none: the 480 px minimum.
-    EXPECT_EQ(w, std::string(name) == "none.png" ? 96 + 480 + 112 : 96 + 592 + 112) << name;
-    stbi_image_free(data);
+    EXPECT_EQ(png.width, std::string(name) == "none.png" ? 96 + 480 + 112 : 96 + 592 + 112) << name;
   }
   std::filesystem::remove_all(dir);
 }

@@ -14,8 +14,7 @@ namespace vitrail::testing {
 
 DecodedPng decode_png(const std::filesystem::path& path) {
   DecodedPng out;
-  int channels = 0;
-  unsigned char* data = stbi_load(path.c_str(), &out.width, &out.height, &channels, 3);
+  unsigned char* data = stbi_load(path.c_str(), &out.width, &out.height, &out.channels, 3);
   if (data == nullptr) return {};
   out.rgb.assign(data, data + static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height) * 3);
   stbi_image_free(data);

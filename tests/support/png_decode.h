@@ -7,6 +7,7 @@ namespace vitrail::testing {
 
 struct DecodedPng {
   int width = 0, height = 0;
+  int channels = 0;                ///< the file's own channel count (rgb is always 3 a pixel)
   std::vector<unsigned char> rgb;  ///< rows top to bottom, 3 bytes a pixel; empty when the file did not decode
 };
 
