@@ -8,12 +8,15 @@ add_library(vitrail_core STATIC
   frame.cpp
   glass.cpp
   illuminance.cpp
+  interior_geometry.cpp
+  interior_light.cpp
   mesh.cpp
   occlusion.cpp
   optics.cpp
   pane_lighting.cpp
   polygon.cpp
   quadrature.cpp
+  ray_scene.cpp
   render_cpu.cpp
   requirements.cpp
   scene.cpp

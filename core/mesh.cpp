@@ -1,5 +1,6 @@
 #include "core/mesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -88,6 +89,9 @@ Mesh load_obj(const std::filesystem::path& file, const MeshTransform& transform)
     mesh.vertices.emplace_back(p);
   }
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    const auto named = std::find(mesh.object_names.begin(), mesh.object_names.end(), shape.name);
+    const auto object = static_cast<std::uint32_t>(named - mesh.object_names.begin());
+    if (named == mesh.object_names.end()) mesh.object_names.push_back(shape.name);
     const auto& idx = shape.mesh.indices;
     for (std::size_t i = 0; i + 2 < idx.size(); i += 3) {
       const auto a = static_cast<std::uint32_t>(idx[i].vertex_index), b = static_cast<std::uint32_t>(idx[i + 1].vertex_index),
@@ -100,6 +104,7 @@ Mesh load_obj(const std::filesystem::path& file, const MeshTransform& transform)
         continue;
       }
       mesh.triangles.insert(mesh.triangles.end(), {a, b, c});
+      mesh.triangle_object.push_back(object);
     }
   }
   return mesh;

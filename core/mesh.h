@@ -13,6 +13,10 @@ struct Mesh {
   std::vector<glm::vec3> vertices;       ///< ENU metres (float: Embree's vertex format)
   std::vector<std::uint32_t> triangles;  ///< index triples
   std::size_t degenerate_dropped = 0;    ///< zero-area triangles removed on load
+  /// The OBJ's `o` / `g` names in order of first appearance ("" for faces before any), and per kept
+  /// triangle the index of its name (the interior's materials are assigned by these names).
+  std::vector<std::string> object_names;
+  std::vector<std::uint32_t> triangle_object;
   std::filesystem::path file;
   std::size_t triangle_count() const { return triangles.size() / 3; }
 };

@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/glass.h"
+#include "core/interior_geometry.h"
 
 namespace vitrail {
 
@@ -95,6 +96,7 @@ RenderFeatures render_features(const Scene& scene, const AntiqueDetail& detail) 
   f.lobe = true;
   f.thickness_noise = detail.thickness_variation > 0;
   f.ripple = detail.ripple_rad > 0;
+  f.interior = scene.interior.has_value();
   return f;
 }
 
@@ -143,6 +145,35 @@ Daylight clear_sky_daylight(const SolarPosition& sun, const Atmosphere& atmosphe
   return d;
 }
 
+namespace {
+
+// The windows' mean sky radiance, the flux through the glass and the split-flux interreflection.
+void interior_totals(const Scene& scene, std::span<const PaneVisibility> visibility, InteriorLighting& in) {
+  in.window_sky.assign(scene.windows.size(), Xyz{});
+  std::vector<double> glass_area(scene.windows.size(), 0.0);
+  in.transmitted_flux = Xyz{};
+  for (std::size_t p = 0; p < scene.panes.size(); ++p) {
+    const Pane& pane = scene.panes[p];
+    const auto w = static_cast<std::size_t>(pane.window);
+    const double area = std::abs(signed_area(pane.polygon));
+    const double cos_i = std::max(0.0, glm::dot(scene.windows[w].frame.n, in.sun));
+    const double sunlit = std::clamp(visibility[p].sunlit_fraction, 0.0, 1.0);
+    in.window_sky[w] = in.window_sky[w] + area * in.pane_sky[p];
+    glass_area[w] += area;
+    in.transmitted_flux = in.transmitted_flux + area * (sunlit * cos_i * in.beam[p] + kPi * in.pane_sky[p]);
+  }
+  for (std::size_t w = 0; w < scene.windows.size(); ++w)
+    if (glass_area[w] > 0) in.window_sky[w] = (1.0 / glass_area[w]) * in.window_sky[w];
+  double area = 0;
+  std::array<double, 3> rho{};
+  interior_area(*scene.interior, area, rho);
+  const auto bounce = [&](double flux, double r) { return area > 0 && r < 1 ? flux * r / (area * (1 - r)) : 0.0; };
+  in.interreflected = {bounce(in.transmitted_flux.x, rho[0]), bounce(in.transmitted_flux.y, rho[1]),
+                       bounce(in.transmitted_flux.z, rho[2])};
+}
+
+}  // namespace
+
 FrameLighting frame_lighting(const SceneOptics& optics, const Daylight& daylight,
                              std::span<const PaneVisibility> visibility) {
   const Scene& scene = optics.scene();
@@ -175,6 +206,14 @@ FrameLighting frame_lighting(const SceneOptics& optics, const Daylight& daylight
     }
   }
 
+  if (scene.interior) {
+    out.interior.emplace();
+    out.interior->sun = daylight.sun;
+    out.interior->sun_up = sun_up;
+    out.interior->beam.assign(optics.pane_count(), Xyz{});
+    out.interior->pane_sky.assign(optics.pane_count(), Xyz{});
+  }
+  InteriorLighting* interior = out.interior ? &*out.interior : nullptr;
   PaneSpectra spectra;
   std::vector<double> light(n);
   for (std::size_t p = 0; p < optics.pane_count(); ++p) {
@@ -190,18 +229,21 @@ FrameLighting frame_lighting(const SceneOptics& optics, const Daylight& daylight
     // Direct sun: E T s, with the view weights of view_factor() split into its two terms.
     const double cos_i = std::min(1.0, glm::dot(window.frame.n, daylight.sun));
     const double sunlit = std::clamp(vis.sunlit_fraction, 0.0, 1.0);
-    const bool lit = sun_up && cos_i > 0 && sunlit > 0;
+    const bool facing = sun_up && cos_i > 0;
+    const bool lit = facing && sunlit > 0;
     const double a = g.thickness_amplitude;
     Xyz direct_xyz, direct_thin, direct_thick;
     double weight_sum = 0;
+    const Incidence in = facing ? Incidence::from_cosine(cos_i) : Incidence::from_cosine(1.0);
+    const auto beam = [&](const PaneGlass& glass) {
+      evaluate_pane(glass, in, model, spectra);
+      for (std::size_t i = 0; i < n; ++i) light[i] = direct[i] * spectra.transmittance[i];
+      return grid.to_xyz(light);
+    };
+    if (interior && facing) interior->beam[p] = beam(g.glass);
     if (lit) {
-      const Incidence in = Incidence::from_cosine(cos_i);
-      const auto transmitted = [&](const PaneGlass& glass) {
-        evaluate_pane(glass, in, model, spectra);
-        for (std::size_t i = 0; i < n; ++i) light[i] = direct[i] * spectra.transmittance[i];
-        return sunlit * grid.to_xyz(light);
-      };
-      direct_xyz = transmitted(g.glass);
+      const auto transmitted = [&](const PaneGlass& glass) { return sunlit * beam(glass); };
+      direct_xyz = interior ? sunlit * interior->beam[p] : transmitted(g.glass);
       if (a > 0) {
         direct_thin = transmitted(scaled(g.glass, 1 - a));
         direct_thick = transmitted(scaled(g.glass, 1 + a));
@@ -231,6 +273,7 @@ FrameLighting frame_lighting(const SceneOptics& optics, const Daylight& daylight
         sky_thick = through(g.hemispherical[2]);
       }
       store(s.sky, sky_xyz);
+      if (interior) interior->pane_sky[p] = (model == OpticsModel::full ? 1.0 : 1.0 / kPi) * sky_xyz;
     }
 
     // Thickness: fitted on the pane as seen at its lobe peak (direct at full view weight, plus sky).
@@ -241,6 +284,7 @@ FrameLighting frame_lighting(const SceneOptics& optics, const Daylight& daylight
       s.tau[2] = tau_fit(thin.z, thick.z, a);
     }
   }
+  if (interior) interior_totals(scene, visibility, *interior);
   return out;
 }
 

@@ -25,6 +25,7 @@
 //   XYZ = g · (S.direct · (S.diffuse_weight + S.lobe_weight · h) + (sky ? S.sky : 0))
 //   pixel = xyz_to_linear_srgb(XYZ),   luminance = 683 · XYZ.y
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -96,9 +97,12 @@ struct RenderFeatures {
   bool lobe = true;              ///< VITRAIL_LOBE: the view-dependent lobe
   bool thickness_noise = false;  ///< VITRAIL_THICKNESS_NOISE
   bool ripple = false;           ///< VITRAIL_RIPPLE
+  bool interior = false;         ///< the lit interior (GPU: gpu/interior_pass.h; the CPU renderer draws
+                                 ///< windows only and ignores it, docs/interior.md)
 };
 /// Only what the scene uses: no sky term when its fidelity turns the sky off, no cames when every window's
-/// came width is 0, noise features only for non-zero amplitudes. The lobe is on (a caller may turn it off).
+/// came width is 0, noise features only for non-zero amplitudes, the interior only when the scene has one.
+/// The lobe is on (a caller may turn it off).
 RenderFeatures render_features(const Scene& scene, const AntiqueDetail& detail);
 /// "#define VITRAIL_SKY 1\n..." for the features that are on, one line each, to insert after #version.
 std::string shader_defines(const RenderFeatures& features);
@@ -149,9 +153,31 @@ struct Daylight {
 /// SPCTRAL2 direct-normal and diffuse-horizontal spectra for the sun at `sun` (zenith, Earth-sun distance).
 Daylight clear_sky_daylight(const SolarPosition& sun, const Atmosphere& atmosphere = {});
 
+/// The light the windows let into the building for one frame (scenes with an interior only;
+/// docs/interior.md). Colours are CIE XYZ.
+struct InteriorLighting {
+  glm::dvec3 sun{0, 0, 1};  ///< unit vector toward the sun, ENU
+  bool sun_up = false;
+  /// Per pane: XYZ of E(λ) T(λ, θi), the direct-normal irradiance after the glass, W m⁻² on a plane
+  /// normal to the beam, before any shadow (the building's shadow is per point). Zero when the sun is
+  /// down or behind the pane.
+  std::vector<Xyz> beam;
+  /// Per pane: the transmitted sky radiance leaving the pane into the room, Lambertian,
+  /// E_sky(λ) T_h(λ) / π, W m⁻² sr⁻¹ (both optics models).
+  std::vector<Xyz> pane_sky;
+  /// Per window: the glass-area mean of pane_sky (the real-time sky term's source radiance).
+  std::vector<Xyz> window_sky;
+  /// Flux through all the glass, W (XYZ): Σ A (s · beam · cos θi + π · pane_sky).
+  Xyz transmitted_flux;
+  /// The interreflected irradiance of the split-flux (integrating-sphere) estimate, uniform over the
+  /// interior: Φ ρ̄ / (A (1 − ρ̄)) per channel, A the interior's area and ρ̄ its mean reflectance.
+  Xyz interreflected;
+};
+
 struct FrameLighting {
   glm::dvec3 lprime{0, 0, -1};      ///< L′ = −sun: the direction transmitted sunlight travels (a uniform)
   std::vector<PaneShading> panes;   ///< one per Scene::panes entry, in order (the SSBO contents)
+  std::optional<InteriorLighting> interior;  ///< present when the scene has an interior
 };
 
 /// One frame's lighting. `visibility` is Occlusion::evaluate()'s, one per pane. Per pane:

@@ -1,5 +1,6 @@
 #include "core/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -12,6 +13,7 @@
 #include "core/glass.h"
 #include "core/scene_toml.h"
 #include "core/sites.h"
+#include "core/spectrum.h"
 #include "core/text.h"
 #include "core/windows.h"
 
@@ -84,10 +86,9 @@ struct Reader {
     return s;
   }
 
-  Mesh building(const toml::table& t) const {
-    static const std::vector<std::string> keys = {"mesh", "units", "up", "rotation", "offset"};
-    check_keys(file, t, keys, "[building]");
-    const std::string mesh = required_string(file, t, "mesh", "[building]");
+  // The mesh of [building] or [interior]: the file and how its coordinates map to ENU.
+  Mesh mesh(const toml::table& t, const std::string& context) const {
+    const std::string mesh = required_string(file, t, "mesh", context);
     MeshTransform tr;
     const std::string units = string(file, t, "units").value_or("m");
     if (units == "m") tr.scale = 1;
@@ -103,6 +104,90 @@ struct Reader {
     const std::filesystem::path path = dir / mesh;
     if (!std::filesystem::exists(path)) fail(at(t, "mesh"), "mesh file '" + path.string() + "' not found");
     return load_obj(path, tr);
+  }
+
+  Mesh building(const toml::table& t) const {
+    static const std::vector<std::string> keys = {"mesh", "units", "up", "rotation", "offset"};
+    check_keys(file, t, keys, "[building]");
+    return mesh(t, "[building]");
+  }
+
+  Interior interior(const toml::table& t) const {
+    static const std::vector<std::string> keys = {"mesh", "units", "up", "rotation", "offset", "material"};
+    check_keys(file, t, keys, "[interior]");
+    Interior in;
+    in.mesh = mesh(t, "[interior]");
+    if (const toml::node* m = t.get("material")) {
+      const toml::array* a = m->as_array();
+      if (!a || !a->is_array_of_tables()) fail(m->source(), "'material' must be [[interior.material]] tables");
+      for (const toml::node& node : *a) in.materials.push_back(material(*node.as_table(), in));
+    }
+    in.triangle_material.assign(in.mesh.triangle_count(), -1);
+    in.triangle_is_floor.assign(in.mesh.triangle_count(), 0);
+    std::vector<int> object_material(in.mesh.object_names.size(), -1);
+    for (std::size_t k = 0; k < in.materials.size(); ++k)
+      for (const std::string& o : in.materials[k].objects)
+        for (std::size_t j = 0; j < in.mesh.object_names.size(); ++j)
+          if (in.mesh.object_names[j] == o) object_material[j] = static_cast<int>(k);
+    for (std::size_t i = 0; i < in.mesh.triangle_count(); ++i) {
+      const std::uint32_t o = in.mesh.triangle_object[i];
+      in.triangle_material[i] = object_material[o];
+      in.triangle_is_floor[i] = in.mesh.object_names[o] == "floor";
+    }
+    return in;
+  }
+
+  InteriorMaterial material(const toml::table& t, const Interior& in) const {
+    static const std::vector<std::string> keys = {"name", "objects", "reflectance"};
+    check_keys(file, t, keys, "[[interior.material]]");
+    InteriorMaterial m;
+    m.name = required_string(file, t, "name", "[[interior.material]]");
+    const std::string context = "[[interior.material]] '" + m.name + "'";
+    const toml::node* objects = t.get("objects");
+    if (!objects) fail(t.source(), context + " lacks the required key 'objects'");
+    const toml::array* a = objects->as_array();
+    if (!a || a->empty()) fail(objects->source(), "'objects' must be a non-empty array of OBJ object names");
+    for (const toml::node& e : *a) {
+      if (!e.is_string()) fail(e.source(), "'objects' must hold OBJ object names (strings)");
+      const std::string name = e.as_string()->get();
+      if (std::find(in.mesh.object_names.begin(), in.mesh.object_names.end(), name) == in.mesh.object_names.end())
+        fail(e.source(), "object '" + name + "' is not in " + in.mesh.file.filename().string() +
+                             did_you_mean(name, in.mesh.object_names));
+      for (const InteriorMaterial& other : in.materials)
+        for (const std::string& o : other.objects)
+          if (o == name) fail(e.source(), "object '" + name + "' already has the material '" + other.name + "'");
+      m.objects.push_back(name);
+    }
+    const toml::node* r = t.get("reflectance");
+    if (!r) fail(t.source(), context + " lacks the required key 'reflectance'");
+    if (r->is_number()) {
+      const double v = *r->value<double>();
+      if (!(v >= 0 && v <= 0.95)) fail(r->source(), "reflectance must be in [0, 0.95]");
+      m.reflectance = {v, v, v};
+      m.source = fixed(v, 3);
+    } else if (r->is_string()) {
+      const std::filesystem::path path = dir / r->as_string()->get();
+      if (!std::filesystem::exists(path)) fail(r->source(), "reflectance spectrum '" + path.string() + "' not found");
+      m.reflectance = located(t, "reflectance", [&] { return d65_reflectance(read_spectrum_csv(path.string(), 1).front()); });
+      for (double c : m.reflectance)
+        if (!(c >= 0 && c <= 0.95)) fail(r->source(), "the spectrum's reflectance must lie in [0, 0.95]");
+      m.source = path.string();
+    } else {
+      fail(r->source(), "'reflectance' must be a number in [0, 0.95] or the path of a spectrum CSV");
+    }
+    return m;
+  }
+
+  NamedView view(const toml::table& t, const std::vector<NamedView>& seen) const {
+    static const std::vector<std::string> keys = {"name", "position", "look_at", "fov"};
+    check_keys(file, t, keys, "[[view]]");
+    NamedView v;
+    v.name = required_string(file, t, "name", "[[view]]");
+    if (v.name.empty() || v.name == "plan") fail(at(t, "name"), "view name '" + v.name + "' is reserved or empty");
+    for (const NamedView& other : seen)
+      if (other.name == v.name) fail(at(t, "name"), "duplicate view name '" + v.name + "'");
+    v.camera = camera(t, "[[view]] '" + v.name + "'");
+    return v;
   }
 
   std::string glass_name(const toml::table& t, const char* key, const std::string& name) const {
@@ -241,9 +326,9 @@ struct Reader {
     if (const auto problem = polygon_problem(p)) fail(where, "pane '" + id + "': polygon " + *problem);
   }
 
-  Camera camera(const toml::table& t) const {
+  Camera camera(const toml::table& t, const std::string& context = "[camera]") const {
     static const std::vector<std::string> keys = {"position", "look_at", "fov"};
-    check_keys(file, t, keys, "[camera]");
+    if (context == "[camera]") check_keys(file, t, keys, context);
     Camera c;
     if (const auto p = numbers(file, t, "position", 3)) c.position = {(*p)[0], (*p)[1], (*p)[2]};
     if (const auto p = numbers(file, t, "look_at", 3)) c.look_at = {(*p)[0], (*p)[1], (*p)[2]};
@@ -295,7 +380,7 @@ Scene load_scene(const std::filesystem::path& path) {
   } catch (const toml::parse_error& e) {
     throw InputError(location(r.file, e.source()) + ": " + std::string(e.description()));
   }
-  static const std::vector<std::string> keys = {"site", "building", "window", "camera", "fidelity"};
+  static const std::vector<std::string> keys = {"site", "building", "interior", "window", "camera", "view", "fidelity"};
   check_keys(r.file, root, keys, "the scene");
   Scene scene;
   scene.file = path;
@@ -311,6 +396,14 @@ Scene load_scene(const std::filesystem::path& path) {
   if (const toml::node* c = root.get("camera")) {
     if (!c->is_table()) r.fail(c->source(), "[camera] must be a table");
     scene.camera = r.camera(*c->as_table());
+  }
+  if (const toml::node* v = root.get("view")) {
+    if (!v->is_array_of_tables()) r.fail(v->source(), "'view' must be [[view]] tables");
+    for (const toml::node& t : *v->as_array()) scene.views.push_back(r.view(*t.as_table(), scene.views));
+  }
+  if (const toml::node* i = root.get("interior")) {
+    if (!i->is_table()) r.fail(i->source(), "[interior] must be a table");
+    scene.interior = r.interior(*i->as_table());
   }
   if (const toml::node* f = root.get("fidelity")) {
     if (!f->is_table()) r.fail(f->source(), "[fidelity] must be a table");

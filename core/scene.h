@@ -1,6 +1,8 @@
 #pragma once
 // A scene: site, building mesh, windows made of panes, interior camera and fidelity knobs.
 // The file format is docs/scenes.md; errors are InputErrors "FILE:LINE:COLUMN: why".
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -48,6 +50,44 @@ struct Camera {
   double fov_deg = 60;  ///< vertical
 };
 
+/// A named viewpoint of the scene (`[[view]]`, chosen with --view NAME). "plan" is built in
+/// (orthographic from above, interior_geometry.h) and cannot be redefined.
+struct NamedView {
+  std::string name;
+  Camera camera;
+};
+
+/// A diffuse (Lambertian) material of the interior, `[[interior.material]]`.
+struct InteriorMaterial {
+  std::string name;
+  std::vector<std::string> objects;  ///< OBJ `o` / `g` names it covers
+  /// Hemispherical reflectance per CIE XYZ channel, each in [0, 0.95]: a number gives a grey (all
+  /// three equal); a spectrum CSV gives ρ_c = ∫ D65 ρ c̄ dλ / ∫ D65 c̄ dλ for c̄ = x̄, ȳ, z̄ (the
+  /// colour of daylight reflected by it; the per-channel product with the light is an approximation
+  /// for light that is not D65-like, docs/interior.md).
+  std::array<double, 3> reflectance{0.35, 0.35, 0.35};
+  std::string source;  ///< "0.45" or the spectrum file's path
+};
+
+/// Objects no material names get this grey reflectance (weathered limestone, docs/interior.md).
+inline constexpr double kDefaultInteriorReflectance = 0.35;
+
+/// The inside of the building (`[interior]`): floor, walls with window openings, jambs, tracery,
+/// piers, vault, in ENU metres like the building. A scene without one renders windows only.
+struct Interior {
+  Mesh mesh;
+  std::vector<InteriorMaterial> materials;
+  /// Per mesh triangle: the index into `materials`, or −1 for the default reflectance.
+  std::vector<int> triangle_material;
+  /// Per mesh triangle: whether its object is named "floor" (the sensors' plane and the floor AOV).
+  std::vector<std::uint8_t> triangle_is_floor;
+  std::array<double, 3> reflectance(std::size_t triangle) const {
+    const int m = triangle_material[triangle];
+    return m < 0 ? std::array<double, 3>{kDefaultInteriorReflectance, kDefaultInteriorReflectance, kDefaultInteriorReflectance}
+                 : materials[static_cast<std::size_t>(m)].reflectance;
+  }
+};
+
 struct SceneSite {
   std::string name;
   Observer observer;
@@ -61,6 +101,8 @@ struct Scene {
   std::vector<Window> windows;
   std::vector<Pane> panes;
   Camera camera;
+  std::vector<NamedView> views;  ///< the scene's `[[view]]`s, in file order
+  std::optional<Interior> interior;
   Fidelity fidelity;
 };
 

@@ -332,4 +332,19 @@ double ciede2000(const Lab& p, const Lab& q) {
   return std::sqrt(tl * tl + tc * tc + th * th + rt * tc * th);
 }
 
+std::array<double, 3> d65_reflectance(const SpectrumTable& reflectance) {
+  const CieObserver& o = cie1931_observer();
+  const SpectrumTable& d65 = cie_d65();
+  std::array<double, 3> num{0, 0, 0}, den{0, 0, 0};
+  for (std::size_t i = 0; i < o.wavelength_nm.size(); ++i) {
+    const double nm = o.wavelength_nm[i], e = d65.at(nm), r = reflectance.at(nm);
+    const double bar[3] = {o.xbar[i], o.ybar[i], o.zbar[i]};
+    for (int c = 0; c < 3; ++c) {
+      num[c] += e * r * bar[c];
+      den[c] += e * bar[c];
+    }
+  }
+  return {num[0] / den[0], num[1] / den[1], num[2] / den[2]};
+}
+
 }  // namespace vitrail

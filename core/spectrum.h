@@ -65,6 +65,10 @@ const SpectrumTable& cie_d65();
 /// (named by the header). Errors (InputError) name file:line and the column.
 std::vector<SpectrumTable> read_spectrum_csv(const std::string& path, std::size_t columns);
 
+/// A reflectance spectrum seen under daylight, per CIE XYZ channel: ρ_c = ∫ D65 ρ c̄ dλ / ∫ D65 c̄ dλ
+/// for c̄ = x̄, ȳ, z̄ (360-830 nm at 1 nm). A flat ρ gives ρ in all three.
+std::array<double, 3> d65_reflectance(const SpectrumTable& reflectance);
+
 class WavelengthGrid {
 public:
   enum class Kind { rgb, sampled, reference };

@@ -48,6 +48,7 @@ add_library(vitrail_gpu STATIC
   context.cpp
   display.cpp
   gl.cpp
+  interior_pass.cpp
   renderer.cpp
 )
 vitrail_embed_shaders(vitrail_gpu ${VITRAIL_SHADER_FILES})

@@ -128,6 +128,12 @@ GLenum Shader::stage_for(std::string_view file_name) {
                               "' has no stage extension (.vert .frag .comp .geom .tesc .tese)");
 }
 
+std::string shader_with_prelude(std::string_view source, const std::string& extra) {
+  const std::size_t eol = source.find('\n');
+  const std::size_t cut = eol == std::string_view::npos ? source.size() : eol + 1;
+  return std::string(source.substr(0, cut)) + extra + std::string(source.substr(cut));
+}
+
 Shader Shader::embedded(std::string_view file_name) {
   return Shader(stage_for(file_name), shaders::shader_source(file_name), std::string(file_name));
 }
@@ -281,6 +287,35 @@ std::int32_t Framebuffer::read_int_at(int x, int y) const {
 
 std::vector<float> Framebuffer::read_float() const {
   return read_texture<float>(sunlit_.get(), width_, height_, 1, GL_RED, GL_FLOAT, "Framebuffer::read_float");
+}
+
+DepthMap::DepthMap(int size) : size_(size) {
+  GLint max_texture = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture);
+  if (size < 16 || size > max_texture)
+    throw InputError("sun map size " + std::to_string(size) + " is outside 16 .. " + std::to_string(max_texture));
+  const GLuint id = make_texture(GL_DEPTH_COMPONENT32F, size, size);
+  depth_ = GlName<detail::delete_texture>(id);
+  glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(id, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(id, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTextureParameteri(id, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  GLuint fbo = 0;
+  glCreateFramebuffers(1, &fbo);
+  fbo_ = GlName<detail::delete_framebuffer>(fbo);
+  glNamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, id, 0);
+  glNamedFramebufferDrawBuffer(fbo, GL_NONE);
+  check_gl("DepthMap");
+  if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw GlError("DepthMap incomplete");
+}
+
+void DepthMap::begin() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
+  glViewport(0, 0, size_, size_);
+  const GLfloat one = 1.0f;
+  glClearNamedFramebufferfv(fbo_.get(), GL_DEPTH, 0, &one);
 }
 
 }  // namespace vitrail::gpu

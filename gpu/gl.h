@@ -65,6 +65,9 @@ void delete_texture(GLuint id);
 void delete_framebuffer(GLuint id);
 }  // namespace detail
 
+/// The shader file's text with `extra` inserted right after its #version line (defines, snippets).
+std::string shader_with_prelude(std::string_view source, const std::string& extra);
+
 /// One compiled shader stage. `name` (the file name) appears in every error.
 class Shader {
 public:
@@ -173,6 +176,23 @@ private:
   GlName<detail::delete_texture> color_;
   GlName<detail::delete_texture> pane_;
   GlName<detail::delete_texture> sunlit_;
+  GlName<detail::delete_texture> depth_;
+  GlName<detail::delete_framebuffer> fbo_;
+};
+
+/// A square depth-only render target (the interior's sun maps): a DEPTH_COMPONENT32F texture with
+/// depth comparison (GL_LEQUAL) and linear filtering, so a sampler2DShadow fetch returns the 2×2
+/// bilinear percentage of texels whose stored depth is ≥ the reference.
+class DepthMap {
+public:
+  explicit DepthMap(int size);
+  int size() const { return size_; }
+  /// Binds it for drawing, sets the viewport and clears the depth to 1.
+  void begin() const;
+  GLuint texture() const { return depth_.get(); }
+
+private:
+  int size_;
   GlName<detail::delete_texture> depth_;
   GlName<detail::delete_framebuffer> fbo_;
 };

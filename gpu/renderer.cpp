@@ -8,28 +8,18 @@
 
 namespace vitrail::gpu {
 
-namespace {
-
-// The file's text with `extra` inserted right after its #version line.
-std::string with_prelude(std::string_view source, const std::string& extra) {
-  const std::size_t eol = source.find('\n');
-  const std::size_t cut = eol == std::string_view::npos ? source.size() : eol + 1;
-  return std::string(source.substr(0, cut)) + extra + std::string(source.substr(cut));
-}
-
-}  // namespace
-
 Program glass_program(const RenderFeatures& features) {
   const std::string defines = shader_defines(features);
-  const Shader vert(GL_VERTEX_SHADER, with_prelude(shaders::shader_source("glass.vert"), defines), "glass.vert");
+  const Shader vert(GL_VERTEX_SHADER, shader_with_prelude(shaders::shader_source("glass.vert"), defines), "glass.vert");
   const Shader frag(GL_FRAGMENT_SHADER,
-                    with_prelude(shaders::shader_source("glass.frag"),
+                    shader_with_prelude(shaders::shader_source("glass.frag"),
                                  defines + std::string(shaders::shader_source("noise.glsl")) + "\n#line 2\n"),
                     "glass.frag");
   return Program({std::cref(vert), std::cref(frag)});
 }
 
-Renderer::Renderer(const Scene& scene, const RenderFeatures& features, int width, int height)
+Renderer::Renderer(const Scene& scene, const RenderFeatures& features, int width, int height,
+                   const InteriorOptions& interior)
     : scene_(scene),
       view_(scene.camera),
       features_(features),
@@ -55,6 +45,7 @@ Renderer::Renderer(const Scene& scene, const RenderFeatures& features, int width
   vao_.element_buffer(indices_);
   std::vector<PaneShading> empty(std::max<std::size_t>(1, scene.panes.size()));
   shading_.set_data(empty, GL_DYNAMIC_DRAW);
+  if (features.interior && scene.interior) interior_ = std::make_unique<InteriorPass>(scene, interior);
 }
 
 void Renderer::set_camera(const Camera& camera) {
@@ -83,6 +74,10 @@ void Renderer::draw_passthrough() {
 void Renderer::draw(const FrameLighting& lighting) {
   VITRAIL_CHECK_OP(lighting.panes.size(), ==, scene_.panes.size());
   if (!lighting.panes.empty()) shading_.set_subdata(0, lighting.panes.data(), lighting.panes.size() * sizeof(PaneShading));
+  if (interior_) {
+    VITRAIL_CHECK(lighting.interior.has_value());
+    interior_->prepare(*lighting.interior);  // may redraw the sun maps into their own framebuffers
+  }
   framebuffer_.bind();
   framebuffer_.clear();
   program_.use();
@@ -94,6 +89,7 @@ void Renderer::draw(const FrameLighting& lighting) {
               static_cast<float>(lighting.lprime.z));
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, shading_.id());
   draw_geometry();
+  if (interior_) interior_->draw(vp);
 }
 
 void Renderer::draw_geometry() {
@@ -110,7 +106,8 @@ void Renderer::draw_geometry() {
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT,
                    reinterpret_cast<const void*>(first * sizeof(std::uint32_t)));
   };
-  draw_range(0, pane_count_ + enclosure_count_);
+  // With the interior drawn, it is what surrounds the camera; the enclosure box would hide it.
+  draw_range(0, pane_count_ + (interior_ ? 0 : enclosure_count_));
   if (features_.cames && came_count_ > 0) {
     // Cames lie in the glass plane: a depth-only offset toward the eye makes them win without parallax.
     glDepthFunc(GL_LEQUAL);

@@ -10,6 +10,7 @@
 #include "core/render_cpu.h"
 #include "core/window_geometry.h"
 #include "gpu/gl.h"
+#include "gpu/interior_pass.h"
 
 namespace vitrail::gpu {
 
@@ -20,7 +21,11 @@ Program glass_program(const RenderFeatures& features);
 class Renderer {
 public:
   /// Needs a current GL 4.5 context (GlContext). The scene must outlive the renderer.
-  Renderer(const Scene& scene, const RenderFeatures& features, int width, int height);
+  /// With features.interior and a scene interior, the interior is drawn lit (gpu/interior_pass.h).
+  Renderer(const Scene& scene, const RenderFeatures& features, int width, int height,
+           const InteriorOptions& interior = {});
+  /// The interior pass, or null when the interior is not drawn.
+  const InteriorPass* interior() const { return interior_.get(); }
   int width() const { return framebuffer_.width(); }
   int height() const { return framebuffer_.height(); }
   const WindowGeometry& geometry() const { return geometry_; }
@@ -54,6 +59,7 @@ private:
   VertexArray vao_;
   Framebuffer framebuffer_;
   std::size_t pane_count_ = 0, came_count_ = 0, enclosure_count_ = 0;  // indices per range
+  std::unique_ptr<InteriorPass> interior_;
 };
 
 }  // namespace vitrail::gpu

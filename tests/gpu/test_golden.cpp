@@ -39,10 +39,12 @@ TEST(Golden, FramesMatchTheirGoldenFiles) {
     o.optics = g.optics;
     o.spectral_samples = g.samples;
     const FramePipeline pipeline(scene, o);
+    RenderFeatures features = pipeline.features();
+    features.interior = false;  // the windows alone: the interior is held to its reference in test_interior
     const Frame frame = pipeline.at(parse_iso8601(g.local_time, Zone::parse(scene.site.zone)));
-    Renderer renderer(scene, pipeline.features(), golden.width, golden.height);
+    Renderer renderer(scene, features, golden.width, golden.height);
     const RenderedFrame now = renderer.render(frame.lighting);
-    const RenderedFrame cpu = render_cpu(scene, renderer.camera(), frame.lighting, pipeline.features());
+    const RenderedFrame cpu = render_cpu(scene, renderer.camera(), frame.lighting, features);
     ASSERT_EQ(now.width, golden.width);
     EXPECT_NEAR(frame.sun.azimuth_deg, *parse_double(golden.metadata.at("vitrail:sun_azimuth")), 1e-3) << g.file;
     EXPECT_NEAR(frame.sun.elevation_deg, *parse_double(golden.metadata.at("vitrail:sun_elevation")), 1e-3) << g.file;

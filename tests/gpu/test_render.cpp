@@ -74,10 +74,12 @@ Comparison compare(const RenderedFrame& cpu, RenderedFrame gpu, std::size_t pane
 void check(const Scene& scene, const FrameOptions& options, const std::vector<Instant>& instants, const std::string& what,
            bool expect_light = true) {
   const FramePipeline pipeline(scene, options);
-  Renderer renderer(scene, pipeline.features(), kWidth, kHeight);
+  RenderFeatures features = pipeline.features();
+  features.interior = false;  // the windows alone: the interior is held to its reference in test_interior
+  Renderer renderer(scene, features, kWidth, kHeight);
   for (Instant t : instants) {
     const Frame frame = pipeline.at(t);
-    const RenderedFrame cpu = render_cpu(scene, renderer.camera(), frame.lighting, pipeline.features());
+    const RenderedFrame cpu = render_cpu(scene, renderer.camera(), frame.lighting, features);
     const RenderedFrame gpu = renderer.render(frame.lighting);
     const Comparison c = compare(cpu, gpu, scene.panes.size());
     const std::string where = what + " at " + format_iso8601(t, Zone::utc());
@@ -137,7 +139,7 @@ TEST_F(GpuVsCpu, AntiqueDetailAndSunBehindTheWindow) {
 TEST_F(GpuVsCpu, NightIsExactlyBlack) {
   const Scene scene = load_scene(data_dir() / "scenes" / "st-vitus.toml");
   const FramePipeline pipeline(scene);
-  Renderer renderer(scene, pipeline.features(), kWidth, kHeight);
+  Renderer renderer(scene, pipeline.features(), kWidth, kHeight);  // with the interior: dark at night too
   const RenderedFrame f = renderer.render(pipeline.at(parse_iso8601("2026-12-21T00:00:00", Zone::parse(scene.site.zone))).lighting);
   EXPECT_TRUE(std::all_of(f.rgb.begin(), f.rgb.end(), [](float v) { return v == 0.0f; }));
   EXPECT_TRUE(std::all_of(f.luminance.begin(), f.luminance.end(), [](float v) { return v == 0.0f; }));

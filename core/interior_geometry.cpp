@@ -1,0 +1,223 @@
+#include "core/interior_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+
+#include "core/error.h"
+#include "core/parallel.h"
+
+namespace vitrail {
+
+namespace {
+
+// Andrew's monotone chain: the convex hull, counter-clockwise, without collinear points.
+Polygon convex_hull(std::vector<glm::dvec2> p) {
+  std::sort(p.begin(), p.end(), [](glm::dvec2 a, glm::dvec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  if (p.size() < 3) return p;
+  const auto cross = [](glm::dvec2 o, glm::dvec2 a, glm::dvec2 b) {
+    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+  };
+  Polygon hull(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], p[i - 1]) <= 0) --k;
+    hull[k++] = p[i - 1];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+}  // namespace
+
+std::vector<InteriorWindow> interior_windows(const Scene& scene) {
+  std::vector<InteriorWindow> out;
+  for (const Window& w : scene.windows) {
+    InteriorWindow iw;
+    iw.center = w.center;
+    iw.n = w.frame.n;
+    iw.u = w.frame.u;
+    iw.v = w.frame.v;
+    iw.half_came_m = w.came_width_mm * 1e-3 / 2;
+    std::vector<glm::dvec2> points;
+    for (int p : w.panes) {
+      const Polygon& poly = scene.panes[static_cast<std::size_t>(p)].polygon;
+      points.insert(points.end(), poly.begin(), poly.end());
+      iw.glass_area_m2 += std::abs(signed_area(poly));
+    }
+    iw.outline = convex_hull(points);
+    iw.lo = iw.hi = iw.outline.front();
+    for (glm::dvec2 q : iw.outline) {
+      iw.lo = glm::min(iw.lo, q);
+      iw.hi = glm::max(iw.hi, q);
+    }
+    out.push_back(std::move(iw));
+  }
+  return out;
+}
+
+double projected_solid_angle(glm::dvec3 p, glm::dvec3 n, std::span<const glm::dvec3> polygon) {
+  // Clip to the half-space above the tangent plane (Sutherland-Hodgman against one plane).
+  constexpr double kEps = 1e-9;
+  std::vector<glm::dvec3> clipped;
+  clipped.reserve(polygon.size() + 1);
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const glm::dvec3 a = polygon[i], b = polygon[(i + 1) % polygon.size()];
+    const double da = glm::dot(a - p, n) - kEps, db = glm::dot(b - p, n) - kEps;
+    if (da > 0) clipped.push_back(a);
+    if ((da > 0) != (db > 0)) clipped.push_back(a + (b - a) * (da / (da - db)));
+  }
+  if (clipped.size() < 3) return 0;
+  double sum = 0;
+  for (std::size_t i = 0; i < clipped.size(); ++i) {
+    const glm::dvec3 a = glm::normalize(clipped[i] - p), b = glm::normalize(clipped[(i + 1) % clipped.size()] - p);
+    const glm::dvec3 c = glm::cross(a, b);
+    const double s = glm::length(c);
+    if (s < 1e-300) continue;
+    const double theta = std::atan2(s, glm::dot(a, b));  // the edge's angle, exact also when small
+    sum += theta * glm::dot(c / s, n);
+  }
+  return std::abs(sum) / 2;
+}
+
+std::int32_t PaneAtlas::pane_at(std::size_t w, const InteriorWindow& window, glm::dvec2 uv) const {
+  const Window& e = windows[w];
+  const auto i = static_cast<std::int64_t>(std::floor((uv.x - window.lo.x) / cell_m));
+  const auto j = static_cast<std::int64_t>(std::floor((uv.y - window.lo.y) / cell_m));
+  if (i < 0 || j < 0 || i >= e.width || j >= e.height) return -1;
+  return cells[static_cast<std::size_t>(e.offset + j * e.width + i)];
+}
+
+PaneAtlas build_pane_atlas(const Scene& scene, std::span<const InteriorWindow> windows, double cell_m,
+                           std::size_t max_cells) {
+  if (!(cell_m >= 1e-3 && cell_m <= 1.0)) throw InputError("pane atlas cell must be 1 mm .. 1 m");
+  PaneAtlas atlas;
+  atlas.cell_m = cell_m;
+  std::size_t total = 0;
+  for (const InteriorWindow& w : windows) {
+    PaneAtlas::Window e;
+    e.width = static_cast<std::int32_t>(std::ceil((w.hi.x - w.lo.x) / cell_m)) + 1;
+    e.height = static_cast<std::int32_t>(std::ceil((w.hi.y - w.lo.y) / cell_m)) + 1;
+    e.offset = static_cast<std::int32_t>(total);
+    total += static_cast<std::size_t>(e.width) * static_cast<std::size_t>(e.height);
+    if (total > max_cells)
+      throw InputError("the pane atlas would need more than " + std::to_string(max_cells) + " cells of " +
+                       std::to_string(cell_m * 1000) + " mm: use a coarser cell");
+    atlas.windows.push_back(e);
+  }
+  atlas.cells.assign(total, -1);
+  atlas.pane_vertices.resize(scene.panes.size());
+  for (std::size_t p = 0; p < scene.panes.size(); ++p) {
+    const Pane& pane = scene.panes[p];
+    atlas.pane_vertices[p] = {static_cast<std::int32_t>(atlas.vertices.size()), static_cast<std::int32_t>(pane.polygon.size())};
+    for (glm::dvec2 q : pane.polygon) atlas.vertices.emplace_back(q);
+    const auto w = static_cast<std::size_t>(pane.window);
+    const InteriorWindow& win = windows[w];
+    const PaneAtlas::Window& e = atlas.windows[w];
+    glm::dvec2 lo = pane.polygon.front(), hi = lo;
+    for (glm::dvec2 q : pane.polygon) {
+      lo = glm::min(lo, q);
+      hi = glm::max(hi, q);
+    }
+    const auto i0 = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor((lo.x - win.lo.x) / cell_m)));
+    const auto j0 = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor((lo.y - win.lo.y) / cell_m)));
+    const auto i1 = std::min<std::int64_t>(e.width - 1, static_cast<std::int64_t>(std::floor((hi.x - win.lo.x) / cell_m)));
+    const auto j1 = std::min<std::int64_t>(e.height - 1, static_cast<std::int64_t>(std::floor((hi.y - win.lo.y) / cell_m)));
+    for (std::int64_t j = j0; j <= j1; ++j)
+      for (std::int64_t i = i0; i <= i1; ++i) {
+        const glm::dvec2 c = win.lo + cell_m * glm::dvec2(static_cast<double>(i) + 0.5, static_cast<double>(j) + 0.5);
+        if (contains(pane.polygon, c)) atlas.cells[static_cast<std::size_t>(e.offset + j * e.width + i)] = static_cast<std::int32_t>(p);
+      }
+  }
+  return atlas;
+}
+
+void interior_area(const Interior& interior, double& area_m2, std::array<double, 3>& mean_reflectance) {
+  area_m2 = 0;
+  mean_reflectance = {0, 0, 0};
+  const Mesh& m = interior.mesh;
+  for (std::size_t t = 0; t < m.triangle_count(); ++t) {
+    const glm::dvec3 a = m.vertices[m.triangles[3 * t]], b = m.vertices[m.triangles[3 * t + 1]],
+                     c = m.vertices[m.triangles[3 * t + 2]];
+    const double area = glm::length(glm::cross(b - a, c - a)) / 2;
+    area_m2 += area;
+    const std::array<double, 3> r = interior.reflectance(t);
+    for (int k = 0; k < 3; ++k) mean_reflectance[k] += area * r[k];
+  }
+  if (area_m2 > 0)
+    for (double& r : mean_reflectance) r /= area_m2;
+}
+
+InteriorGeometry build_interior_geometry(const Scene& scene, std::span<const InteriorWindow> windows, double max_edge_m) {
+  VITRAIL_CHECK(scene.interior.has_value());
+  VITRAIL_CHECK(max_edge_m > 0);
+  const Interior& in = *scene.interior;
+  const Mesh& m = in.mesh;
+  InteriorGeometry g;
+  g.window_count = windows.size();
+  interior_area(in, g.area_m2, g.mean_reflectance);
+  g.lo = g.hi = m.vertices.empty() ? glm::dvec3(0) : glm::dvec3(m.vertices.front());
+  for (glm::vec3 v : m.vertices) {
+    g.lo = glm::min(g.lo, glm::dvec3(v));
+    g.hi = glm::max(g.hi, glm::dvec3(v));
+  }
+  for (std::size_t t = 0; t < m.triangle_count(); ++t) {
+    const glm::dvec3 a = m.vertices[m.triangles[3 * t]], b = m.vertices[m.triangles[3 * t + 1]],
+                     c = m.vertices[m.triangles[3 * t + 2]];
+    const glm::dvec3 normal = glm::normalize(glm::cross(b - a, c - a));
+    const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
+    const int level = std::max(1, static_cast<int>(std::ceil(longest / max_edge_m)));
+    const std::array<double, 3> r = in.reflectance(t);
+    const std::int32_t surface = in.triangle_is_floor[t] ? kFloorSurface : kStoneSurface;
+    // Barycentric grid: vertex (i, j) = a + (b − a) i/L + (c − a) j/L for i + j ≤ L.
+    const auto base = static_cast<std::uint32_t>(g.vertices.size());
+    std::vector<std::uint32_t> row_start(static_cast<std::size_t>(level) + 2);
+    std::uint32_t next = base;
+    for (int j = 0; j <= level; ++j) {
+      row_start[static_cast<std::size_t>(j)] = next;
+      for (int i = 0; i + j <= level; ++i) {
+        const glm::dvec3 q = a + (b - a) * (static_cast<double>(i) / level) + (c - a) * (static_cast<double>(j) / level);
+        InteriorVertex v{};
+        for (int k = 0; k < 3; ++k) {
+          v.position[k] = static_cast<float>(q[k]);
+          v.normal[k] = static_cast<float>(normal[k]);
+          v.reflectance[k] = static_cast<float>(r[static_cast<std::size_t>(k)]);
+        }
+        v.surface = surface;
+        g.vertices.push_back(v);
+        ++next;
+      }
+    }
+    const auto at = [&](int i, int j) { return row_start[static_cast<std::size_t>(j)] + static_cast<std::uint32_t>(i); };
+    for (int j = 0; j < level; ++j)
+      for (int i = 0; i + j < level; ++i) {
+        g.indices.insert(g.indices.end(), {at(i, j), at(i + 1, j), at(i, j + 1)});
+        if (i + j + 1 < level) g.indices.insert(g.indices.end(), {at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+      }
+  }
+  // Sky factors: the windows' outlines in world space, then Ω⊥ per vertex and window.
+  std::vector<std::vector<glm::dvec3>> outlines;
+  for (const InteriorWindow& w : windows) {
+    std::vector<glm::dvec3> o;
+    for (glm::dvec2 q : w.outline) o.push_back(w.to_world(q));
+    outlines.push_back(std::move(o));
+  }
+  g.sky_factors.assign(g.vertices.size() * windows.size(), 0.f);
+  parallel_for(g.vertices.size(), [&](std::size_t i) {
+    const InteriorVertex& v = g.vertices[i];
+    const glm::dvec3 p{v.position[0], v.position[1], v.position[2]}, n{v.normal[0], v.normal[1], v.normal[2]};
+    for (std::size_t w = 0; w < windows.size(); ++w)  // a window lights only the side its −n faces
+      if (glm::dot(p - windows[w].center, windows[w].n) < 0)
+        g.sky_factors[i * windows.size() + w] = static_cast<float>(projected_solid_angle(p, n, outlines[w]));
+  });
+  return g;
+}
+
+}  // namespace vitrail

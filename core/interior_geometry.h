@@ -1,0 +1,96 @@
+#pragma once
+// The interior as the renderers and the sensors see it (docs/interior.md): the mesh tessellated so
+// that the sky light through the windows can be carried per vertex, each window's outline and frame,
+// and the pane atlas that tells which pane a sun ray leaves through.
+//
+// Sky light through a window. A window whose panes transmit a uniform, Lambertian radiance L (the
+// window's area-mean transmitted sky radiance) gives a point p with normal n the irradiance
+//   E = L · Ω⊥,   Ω⊥ = ∫ cos θ dω = ½ Σ_k θ_k (γ_k · n)                 (Lambert; Arvo 1995, eq. 4)
+// over the outline's part above p's tangent plane, θ_k the angle edge k subtends at p and γ_k the unit
+// normal of the plane through p and that edge. Ω⊥ depends on geometry only, so it is computed once per
+// scene for every vertex and window (interior_sky_factors) and a frame costs one dot product per
+// window and vertex. What this leaves out (blocking by piers and tracery, the per-pane radiance
+// differences inside a window, the interpolation across a triangle) is measured in docs/accuracy.md.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "core/scene.h"
+
+namespace vitrail {
+
+inline constexpr std::int32_t kStoneSurface = -3;  ///< interior stone (walls, jambs, tracery, piers, vault)
+inline constexpr std::int32_t kFloorSurface = -4;  ///< interior floor
+
+/// One window seen from inside: a stencil for the sun and an area source of sky light.
+struct InteriorWindow {
+  glm::dvec3 center{0}, n{0, -1, 0}, u{1, 0, 0}, v{0, 0, 1};  ///< the window's frame (scene.h)
+  Polygon outline;         ///< convex hull of its panes, (u, v) metres, counter-clockwise
+  glm::dvec2 lo{0}, hi{0};  ///< bounds of the outline
+  double half_came_m = 0;  ///< half the came width, metres
+  double glass_area_m2 = 0;  ///< sum of its panes' areas
+  glm::dvec3 to_world(glm::dvec2 uv) const { return center + uv.x * u + uv.y * v; }
+};
+/// The windows of the scene in Scene::windows order. The convex hull is the exact outline of the
+/// lancet, rose and grid generators; for explicit panes it may include gaps between them (the sky
+/// term then overstates that window's area, docs/interior.md).
+std::vector<InteriorWindow> interior_windows(const Scene& scene);
+
+/// Ω⊥ of a planar polygon (world points, either winding) seen from p with unit normal n, clipped to
+/// the half-space (x − p) · n > 0. Steradians, in [0, π].
+double projected_solid_angle(glm::dvec3 p, glm::dvec3 n, std::span<const glm::dvec3> polygon);
+
+/// Which pane a point of a window's plane belongs to, on a grid of square cells: cell (i, j) of a
+/// window covers u ∈ lo.x + [i, i+1)·cell_m, v ∈ lo.y + [j, j+1)·cell_m and holds the pane whose
+/// polygon contains the cell's centre (−1: none). The lead cames, much narrower than a cell, are
+/// found from the pane's own polygon instead (pane_vertices), so the atlas only chooses the colour.
+struct PaneAtlas {
+  double cell_m = 0.02;
+  struct Window {
+    std::int32_t offset = 0, width = 0, height = 0;  ///< into `cells`, row-major from (lo.x, lo.y)
+  };
+  std::vector<Window> windows;
+  std::vector<std::int32_t> cells;
+  /// Per pane: first vertex and count into `vertices` ((u, v) metres, the polygon as in the scene).
+  std::vector<std::array<std::int32_t, 2>> pane_vertices;
+  std::vector<glm::vec2> vertices;
+  /// The pane at (u, v) of window w, or −1.
+  std::int32_t pane_at(std::size_t w, const InteriorWindow& window, glm::dvec2 uv) const;
+};
+/// Throws InputError if the atlas would exceed `max_cells` (a window too large for the cell size).
+PaneAtlas build_pane_atlas(const Scene& scene, std::span<const InteriorWindow> windows, double cell_m,
+                           std::size_t max_cells = 64u << 20);
+
+/// A vertex of the tessellated interior: 40 bytes, the attributes of interior.vert.
+struct InteriorVertex {
+  float position[3];     ///< world ENU metres
+  float normal[3];       ///< unit, toward the air of the room
+  float reflectance[3];  ///< per X, Y, Z channel
+  std::int32_t surface;  ///< kStoneSurface or kFloorSurface
+};
+static_assert(sizeof(InteriorVertex) == 40);
+
+struct InteriorGeometry {
+  std::vector<InteriorVertex> vertices;
+  std::vector<std::uint32_t> indices;  ///< triangles, counter-clockwise seen from the room
+  /// Per vertex, one Ω⊥ (sr) per window: vertices.size() × window_count values, vertex-major.
+  std::vector<float> sky_factors;
+  std::size_t window_count = 0;
+  double area_m2 = 0;                            ///< total surface area of the interior
+  std::array<double, 3> mean_reflectance{0, 0, 0};  ///< area-weighted, per X, Y, Z channel
+  glm::dvec3 lo{0}, hi{0};                       ///< bounds of the interior mesh
+};
+/// Splits every triangle of the interior mesh into a regular grid of sub-triangles with edges of at
+/// most `max_edge_m` and computes the sky factors of every vertex (in parallel). The scene must have
+/// an interior.
+InteriorGeometry build_interior_geometry(const Scene& scene, std::span<const InteriorWindow> windows, double max_edge_m);
+
+/// Area and area-weighted reflectance of the interior (what the interreflection estimate needs),
+/// without tessellating.
+void interior_area(const Interior& interior, double& area_m2, std::array<double, 3>& mean_reflectance);
+
+}  // namespace vitrail

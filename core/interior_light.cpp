@@ -1,0 +1,138 @@
+#include "core/interior_light.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+
+#include "core/error.h"
+#include "core/occlusion.h"
+
+namespace vitrail {
+
+namespace {
+
+Xyz scaled(double k, const Xyz& c) { return {k * c.x, k * c.y, k * c.z}; }
+Xyz sum(const Xyz& a, const Xyz& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+
+}  // namespace
+
+InteriorReference::InteriorReference(const Scene& scene) : scene_(scene), windows_(interior_windows(scene)) {
+  VITRAIL_CHECK(scene.interior.has_value());
+  interior_ = std::make_unique<RayScene>(scene.interior->mesh);
+  if (scene.building && scene.building->triangle_count() > 0) building_ = std::make_unique<RayScene>(*scene.building);
+}
+
+int InteriorReference::exit_pane(glm::dvec3 p, glm::dvec3 d, double* t_exit) const {
+  double best = std::numeric_limits<double>::infinity();
+  int pane = -1;
+  for (std::size_t w = 0; w < windows_.size(); ++w) {
+    const InteriorWindow& win = windows_[w];
+    const double dn = glm::dot(d, win.n);
+    if (!(dn > 0)) continue;  // the ray must leave through the window (outward)
+    const double t = glm::dot(win.center - p, win.n) / dn;
+    if (!(t > 1e-6) || t >= best) continue;
+    const glm::dvec3 q = p + t * d - win.center;
+    const glm::dvec2 uv{glm::dot(q, win.u), glm::dot(q, win.v)};
+    if (uv.x < win.lo.x || uv.y < win.lo.y || uv.x > win.hi.x || uv.y > win.hi.y) continue;
+    for (int k : scene_.windows[w].panes) {
+      const Polygon& poly = scene_.panes[static_cast<std::size_t>(k)].polygon;
+      if (!contains(poly, uv)) continue;
+      best = t;
+      pane = distance_to_border(poly, uv) < win.half_came_m ? -2 : k;  // −2: on a came
+      break;
+    }
+  }
+  if (t_exit) *t_exit = best;
+  return pane;
+}
+
+Xyz InteriorReference::direct_along(glm::dvec3 p, glm::dvec3 n, glm::dvec3 d, const InteriorLighting& light) const {
+  const double cos_p = glm::dot(n, d);
+  if (!light.sun_up || !(cos_p > 0)) return {};
+  double t = 0;
+  const int pane = exit_pane(p, d, &t);
+  if (pane < 0) return {};
+  // The interior before the glass (tracery starts 5 mm inside it; stop 1 mm short of the plane).
+  if (interior_->occluded(p, d, 1e-4, t - 1e-3)) return {};
+  const InteriorWindow& win = windows_[static_cast<std::size_t>(scene_.panes[static_cast<std::size_t>(pane)].window)];
+  // The building beyond it, from just outside the window's face (occlusion.h kRayOffset).
+  if (building_ && building_->occluded(p + t * d + kRayOffset * win.n, d, 0.0, std::numeric_limits<double>::infinity()))
+    return {};
+  return scaled(cos_p, light.beam[static_cast<std::size_t>(pane)]);
+}
+
+Xyz InteriorReference::direct(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& light, int sun_samples) const {
+  if (!light.sun_up) return {};
+  if (sun_samples <= 1) return direct_along(p, n, light.sun, light);
+  const std::vector<glm::dvec3> dirs = sun_disk_directions(light.sun, sun_samples);
+  Xyz e;
+  for (const glm::dvec3& d : dirs) e = sum(e, direct_along(p, n, d, light));
+  return scaled(1.0 / static_cast<double>(dirs.size()), e);
+}
+
+Xyz InteriorReference::sky(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& light) const {
+  Xyz e;
+  std::vector<glm::dvec3> world;
+  for (std::size_t k = 0; k < scene_.panes.size(); ++k) {
+    const Pane& pane = scene_.panes[k];
+    const InteriorWindow& win = windows_[static_cast<std::size_t>(pane.window)];
+    if (!(glm::dot(p - win.center, win.n) < 0)) continue;
+    const Xyz& l = light.pane_sky[k];
+    if (l.x == 0 && l.y == 0 && l.z == 0) continue;
+    world.clear();
+    for (glm::dvec2 q : pane.polygon) world.push_back(win.to_world(q));
+    e = sum(e, scaled(projected_solid_angle(p, n, world), l));
+  }
+  return e;
+}
+
+std::optional<RayScene::Hit> InteriorReference::intersect(glm::dvec3 origin, glm::dvec3 direction) const {
+  return interior_->intersect(origin, direction, 0.0, std::numeric_limits<double>::infinity());
+}
+
+std::vector<Sensor> floor_sensors(const InteriorReference& reference, double spacing_m, double height_m,
+                                  std::size_t max_sensors) {
+  if (!(spacing_m >= 0.05 && spacing_m <= 50)) throw InputError("--grid must be 0.05 .. 50 m");
+  if (!(height_m >= 0 && height_m <= 100)) throw InputError("--height must be 0 .. 100 m");
+  const Interior& in = *reference.scene().interior;
+  glm::dvec3 lo(in.mesh.vertices.front()), hi = lo;
+  for (glm::vec3 v : in.mesh.vertices) {
+    lo = glm::min(lo, glm::dvec3(v));
+    hi = glm::max(hi, glm::dvec3(v));
+  }
+  const auto nx = static_cast<std::size_t>(std::floor((hi.x - lo.x) / spacing_m)) + 1;
+  const auto ny = static_cast<std::size_t>(std::floor((hi.y - lo.y) / spacing_m)) + 1;
+  if (nx * ny > max_sensors)
+    throw InputError("--grid " + std::to_string(spacing_m) + " gives " + std::to_string(nx * ny) +
+                     " grid points, more than the limit of " + std::to_string(max_sensors));
+  // Centre the grid on the plan's bounds.
+  const double x0 = (lo.x + hi.x) / 2 - spacing_m * static_cast<double>(nx - 1) / 2;
+  const double y0 = (lo.y + hi.y) / 2 - spacing_m * static_cast<double>(ny - 1) / 2;
+  std::vector<Sensor> out;
+  for (std::size_t j = 0; j < ny; ++j)
+    for (std::size_t i = 0; i < nx; ++i) {
+      const glm::dvec3 start{x0 + spacing_m * static_cast<double>(i), y0 + spacing_m * static_cast<double>(j), lo.z - 1.0};
+      // Upward from below the lowest point: the first surface met is the floor's underside, if any.
+      const auto hit = reference.intersect(start, {0, 0, 1});
+      if (!hit || !in.triangle_is_floor[hit->triangle]) continue;
+      Sensor s;
+      s.position = start + glm::dvec3(0, 0, hit->t + std::max(height_m, 1e-3));
+      // In the air, not inside a pier: along ±x, ±y and +z the first surface met must face the point.
+      bool air = true;
+      for (const glm::dvec3 d : {glm::dvec3(1, 0, 0), glm::dvec3(-1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, -1, 0),
+                                 glm::dvec3(0, 0, 1)}) {
+        const auto h = reference.intersect(s.position, d);
+        if (!h) continue;
+        const std::uint32_t* t = &in.mesh.triangles[3 * h->triangle];
+        const glm::dvec3 a(in.mesh.vertices[t[0]]), b(in.mesh.vertices[t[1]]), c(in.mesh.vertices[t[2]]);
+        air = air && glm::dot(glm::cross(b - a, c - a), d) < 0;
+      }
+      if (!air) continue;
+      out.push_back(s);
+    }
+  return out;
+}
+
+}  // namespace vitrail

@@ -1,0 +1,62 @@
+#pragma once
+// The CPU reference for the light inside the building (docs/interior.md), in double precision:
+//  - direct sun at a point p with normal n: for each of `sun_samples` directions d over the sun's
+//    0.533° disk (occlusion.h sun_disk_directions), the ray p + t d leaves through the nearest window
+//    plane it crosses outward; it carries the beam of the pane whose polygon holds the crossing point
+//    (exactly, no atlas), nothing where the crossing lies within half a came width of a pane border,
+//    nothing when the interior mesh (piers, tracery, jambs, walls) lies before the glass, and nothing
+//    when the building mesh lies beyond it (Embree). E = mean over d of beam · max(0, n · d);
+//  - sky light through the windows: per pane, its transmitted radiance times the pane's exact
+//    projected solid angle (Lambert's formula, interior_geometry.h), with no blocking;
+//  - the interreflected light: InteriorLighting::interreflected (the split-flux estimate).
+// These are what the GPU's real-time approximations are measured against (docs/accuracy.md).
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/interior_geometry.h"
+#include "core/pane_lighting.h"
+#include "core/ray_scene.h"
+#include "core/scene.h"
+
+namespace vitrail {
+
+class InteriorReference {
+public:
+  /// The scene must have an interior and outlive this.
+  explicit InteriorReference(const Scene& scene);
+  const Scene& scene() const { return scene_; }
+  const std::vector<InteriorWindow>& windows() const { return windows_; }
+
+  /// Direct irradiance (XYZ, W m⁻²) at p with unit normal n (toward the room).
+  Xyz direct(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& light, int sun_samples) const;
+  /// The same for one exact direction d toward the sun (a point sun): beam · max(0, n · d) or 0.
+  Xyz direct_along(glm::dvec3 p, glm::dvec3 n, glm::dvec3 d, const InteriorLighting& light) const;
+  /// The pane the ray p + t d leaves the building through (its glass, not its came), or −1.
+  int exit_pane(glm::dvec3 p, glm::dvec3 d, double* t_exit = nullptr) const;
+  /// Sky irradiance (XYZ, W m⁻²) through every pane, exact per-pane form factors, no blocking.
+  Xyz sky(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& light) const;
+  /// The first interior surface along a ray: its triangle and distance.
+  std::optional<RayScene::Hit> intersect(glm::dvec3 origin, glm::dvec3 direction) const;
+
+private:
+  const Scene& scene_;
+  std::vector<InteriorWindow> windows_;
+  std::unique_ptr<RayScene> interior_, building_;
+};
+
+/// A sensor point of the floor grid.
+struct Sensor {
+  glm::dvec3 position{0};
+  glm::dvec3 normal{0, 0, 1};
+};
+/// Points on a square grid of `spacing_m` over the interior's plan, `height_m` above the floor
+/// (the "floor" object) wherever a vertical ray finds the floor below the point, in row-major order
+/// from the south-west. InputError for a spacing outside [0.05, 50] m or a height outside [0, 100] m,
+/// or more than `max_sensors` points.
+std::vector<Sensor> floor_sensors(const InteriorReference& reference, double spacing_m, double height_m,
+                                  std::size_t max_sensors = 4'000'000);
+
+}  // namespace vitrail

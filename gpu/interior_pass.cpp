@@ -1,0 +1,224 @@
+#include "gpu/interior_pass.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/error.h"
+#include "core/occlusion.h"
+
+#include "vitrail/shaders.h"
+
+namespace vitrail::gpu {
+
+namespace {
+
+constexpr int kMaxSunSamples = 16;  // interior.frag MAX_SUN_SAMPLES
+
+// interior.vert/frag WindowData, std430: 96 bytes.
+struct WindowData {
+  float center_came[4];
+  float n_lox[4];
+  float u_loy[4];
+  float v_hix[4];
+  float sky_hiy[4];
+  std::int32_t atlas[4];
+};
+static_assert(sizeof(WindowData) == 96);
+
+void put(float* out, glm::dvec3 v, double w) {
+  out[0] = static_cast<float>(v.x);
+  out[1] = static_cast<float>(v.y);
+  out[2] = static_cast<float>(v.z);
+  out[3] = static_cast<float>(w);
+}
+
+Program interior_program() {
+  char defines[160];
+  std::snprintf(defines, sizeof defines, "#define SUN_TAN_RADIUS %.9g\n#define MAX_SUN_SAMPLES %d\n#line 2\n",
+                std::tan(kSunRadiusDeg * 3.14159265358979323846 / 180.0), kMaxSunSamples);
+  const Shader vert = Shader::embedded("interior.vert");
+  const Shader frag(GL_FRAGMENT_SHADER, shader_with_prelude(shaders::shader_source("interior.frag"), defines),
+                    "interior.frag");
+  return Program({std::cref(vert), std::cref(frag)});
+}
+
+std::vector<WindowData> window_data(std::span<const InteriorWindow> windows, const PaneAtlas& atlas,
+                                    const std::vector<Xyz>* sky) {
+  std::vector<WindowData> out(std::max<std::size_t>(1, windows.size()));
+  for (std::size_t w = 0; w < windows.size(); ++w) {
+    const InteriorWindow& win = windows[w];
+    WindowData& d = out[w];
+    put(d.center_came, win.center, win.half_came_m);
+    put(d.n_lox, win.n, win.lo.x);
+    put(d.u_loy, win.u, win.lo.y);
+    put(d.v_hix, win.v, win.hi.x);
+    const Xyz l = sky && w < sky->size() ? (*sky)[w] : Xyz{};
+    put(d.sky_hiy, {l.x, l.y, l.z}, win.hi.y);
+    d.atlas[0] = atlas.windows[w].offset;
+    d.atlas[1] = atlas.windows[w].width;
+    d.atlas[2] = atlas.windows[w].height;
+    d.atlas[3] = 0;
+  }
+  return out;
+}
+
+template <class T>
+void upload(Buffer& buffer, const std::vector<T>& values, GLenum usage = GL_STATIC_DRAW) {
+  if (values.empty()) {
+    const T zero{};
+    buffer.set_data(&zero, sizeof(T), usage);  // an SSBO binding needs a non-empty store
+  } else {
+    buffer.set_data(values, usage);
+  }
+}
+
+}  // namespace
+
+InteriorPass::InteriorPass(const Scene& scene, const InteriorOptions& options)
+    : scene_(scene),
+      options_(options),
+      windows_(interior_windows(scene)),
+      geometry_(build_interior_geometry(scene, windows_, options.max_edge_m)),
+      atlas_(build_pane_atlas(scene, windows_, options.atlas_cell_m)),
+      program_(interior_program()),
+      sunmap_(Program::embedded({"sunmap.vert", "sunmap.frag"})),
+      interior_map_(options.sun_map_size),
+      building_map_(options.sun_map_size) {
+  if (options.sun_samples < 1 || options.sun_samples > kMaxSunSamples)
+    throw InputError("interior sun samples must be 1.." + std::to_string(kMaxSunSamples));
+  if (options.pcf_taps != 1 && options.pcf_taps != 4 && options.pcf_taps != 8)
+    throw InputError("interior shadow taps must be 1, 4 or 8");
+  vertices_.set_data(geometry_.vertices);
+  indices_.set_data(geometry_.indices);
+  constexpr GLsizei stride = sizeof(InteriorVertex);
+  vao_.attribute(0, vertices_, 3, GL_FLOAT, stride, offsetof(InteriorVertex, position));
+  vao_.attribute(1, vertices_, 3, GL_FLOAT, stride, offsetof(InteriorVertex, normal));
+  vao_.attribute(2, vertices_, 3, GL_FLOAT, stride, offsetof(InteriorVertex, reflectance));
+  vao_.attribute_int(3, vertices_, 1, GL_INT, stride, offsetof(InteriorVertex, surface));
+  vao_.element_buffer(indices_);
+  if (scene.building && scene.building->triangle_count() > 0) {
+    building_vertices_.set_data(scene.building->vertices);
+    building_indices_.set_data(scene.building->triangles);
+    building_vao_.attribute(0, building_vertices_, 3, GL_FLOAT, sizeof(glm::vec3), 0);
+    building_vao_.element_buffer(building_indices_);
+    building_index_count_ = scene.building->triangles.size();
+  }
+  upload(sky_factors_, geometry_.sky_factors);
+  upload(windows_buffer_, window_data(windows_, atlas_, nullptr), GL_DYNAMIC_DRAW);
+  upload(beams_, std::vector<glm::vec4>(scene.panes.size()), GL_DYNAMIC_DRAW);
+  std::vector<glm::ivec2> ranges;
+  for (const auto& r : atlas_.pane_vertices) ranges.emplace_back(r[0], r[1]);
+  upload(pane_ranges_, ranges);
+  upload(pane_vertices_, atlas_.vertices);
+  upload(atlas_cells_, atlas_.cells);
+  check_gl("InteriorPass");
+}
+
+void InteriorPass::prepare(const InteriorLighting& light) {
+  VITRAIL_CHECK_OP(light.beam.size(), ==, scene_.panes.size());
+  std::vector<glm::vec4> beams(std::max<std::size_t>(1, light.beam.size()), glm::vec4(0.0f));
+  for (std::size_t k = 0; k < light.beam.size(); ++k)
+    beams[k] = glm::vec4(static_cast<float>(light.beam[k].x), static_cast<float>(light.beam[k].y),
+                         static_cast<float>(light.beam[k].z), 0.0f);
+  beams_.set_subdata(0, beams.data(), beams.size() * sizeof(glm::vec4));
+  const std::vector<WindowData> wd = window_data(windows_, atlas_, &light.window_sky);
+  windows_buffer_.set_subdata(0, wd.data(), wd.size() * sizeof(WindowData));
+  ambient_ = glm::vec3(static_cast<float>(light.interreflected.x), static_cast<float>(light.interreflected.y),
+                       static_cast<float>(light.interreflected.z));
+  sun_up_ = light.sun_up;
+  if (!sun_up_) return;
+  if (light.sun == sun_ && !sun_dirs_.empty()) return;
+  sun_ = light.sun;
+  sun_dirs_.clear();
+  for (const glm::dvec3& d : sun_disk_directions(sun_, options_.sun_samples)) sun_dirs_.emplace_back(d);
+  draw_sun_maps();
+}
+
+void InteriorPass::draw_sun_maps() {
+  // An orthographic view along −sun over the interior's bounds, deep enough toward the sun to hold
+  // every part of the building in front of it.
+  const glm::dvec3 f = -sun_;
+  const glm::dvec3 world_up = std::abs(f.z) > 0.999 ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1);
+  const glm::dvec3 right = glm::normalize(glm::cross(f, world_up)), up = glm::cross(right, f);
+  const glm::dvec3 lo = geometry_.lo, hi = geometry_.hi, centre = (lo + hi) / 2.0;
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300, z0 = 1e300, z1 = -1e300;
+  for (int c = 0; c < 8; ++c) {
+    const glm::dvec3 p{c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z};
+    const glm::dvec3 q = p - centre;
+    x0 = std::min(x0, glm::dot(q, right));
+    x1 = std::max(x1, glm::dot(q, right));
+    y0 = std::min(y0, glm::dot(q, up));
+    y1 = std::max(y1, glm::dot(q, up));
+    z0 = std::min(z0, glm::dot(q, f));
+    z1 = std::max(z1, glm::dot(q, f));
+  }
+  if (scene_.building)
+    for (glm::vec3 v : scene_.building->vertices) z0 = std::min(z0, glm::dot(glm::dvec3(v) - centre, f));
+  // Square texels: the longer side sets the scale.
+  const double half = std::max(x1 - x0, y1 - y0) / 2 * 1.01 + 0.1;
+  const double cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
+  z0 -= 1.0;
+  z1 += 1.0;
+  const glm::dmat4 view = glm::lookAt(centre, centre + f, up);
+  const glm::dmat4 projection = glm::ortho(cx - half, cx + half, cy - half, cy + half, z0, z1);
+  const glm::dmat4 clip = projection * view;
+  const glm::dmat4 bias = glm::translate(glm::dmat4(1.0), glm::dvec3(0.5)) * glm::scale(glm::dmat4(1.0), glm::dvec3(0.5));
+  sun_clip_ = glm::mat4(clip);
+  sun_lookup_ = glm::mat4(bias * clip);
+  texel_m_ = 2 * half / options_.sun_map_size;
+  depth_m_ = z1 - z0;
+
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);  // closed solids and thin stone alike, from either side
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  sunmap_.use();
+  glUniformMatrix4fv(0, 1, GL_FALSE, glm::value_ptr(sun_clip_));
+  interior_map_.begin();
+  vao_.bind();
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(geometry_.indices.size()), GL_UNSIGNED_INT, nullptr);
+  building_map_.begin();
+  if (building_index_count_ > 0) {
+    building_vao_.bind();
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(building_index_count_), GL_UNSIGNED_INT, nullptr);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void InteriorPass::draw(const glm::mat4& view_projection) const {
+  program_.use();
+  glUniformMatrix4fv(0, 1, GL_FALSE, glm::value_ptr(view_projection));
+  glUniform1i(1, static_cast<GLint>(windows_.size()));
+  glUniform3f(2, static_cast<float>(sun_.x), static_cast<float>(sun_.y), static_cast<float>(sun_.z));
+  glUniform1i(3, sun_up_ ? static_cast<GLint>(sun_dirs_.size()) : 0);
+  glUniform3fv(4, 1, glm::value_ptr(ambient_));
+  glUniformMatrix4fv(5, 1, GL_FALSE, glm::value_ptr(sun_lookup_));
+  glUniform1f(6, static_cast<float>(texel_m_));
+  glUniform1f(7, static_cast<float>(depth_m_));
+  glUniform1f(8, static_cast<float>(atlas_.cell_m));
+  glUniform1i(9, options_.pcf_taps);
+  if (!sun_dirs_.empty()) glUniform3fv(10, static_cast<GLsizei>(sun_dirs_.size()), glm::value_ptr(sun_dirs_.front()));
+  glBindTextureUnit(0, interior_map_.texture());
+  glBindTextureUnit(1, building_map_.texture());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, windows_buffer_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, sky_factors_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, beams_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, pane_ranges_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, pane_vertices_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, atlas_cells_.id());
+  vao_.bind();
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(geometry_.indices.size()), GL_UNSIGNED_INT, nullptr);
+}
+
+}  // namespace vitrail::gpu

@@ -1,0 +1,62 @@
+#pragma once
+// The interior, lit by the windows, on the GPU (docs/interior.md): the tessellated interior mesh
+// through interior.vert/frag into the renderer's framebuffer, and the two sun maps it is shaded
+// from — the interior's opaque geometry and the building outside, each seen from the sun through
+// one orthographic projection over the interior's bounds. The maps are redrawn only when the sun
+// moves; a camera move redraws nothing but the interior itself.
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "core/interior_geometry.h"
+#include "core/pane_lighting.h"
+#include "core/scene.h"
+#include "gpu/gl.h"
+
+namespace vitrail::gpu {
+
+/// The interior's real-time knobs (measured in docs/accuracy.md and docs/performance.md).
+struct InteriorOptions {
+  int sun_map_size = 2048;      ///< texels per side of each sun map
+  int sun_samples = 4;          ///< directions over the sun's disk for the pane colours (1..16)
+  int pcf_taps = 4;             ///< interior shadow taps (1, 4 or 8), each a 2×2 bilinear comparison
+  double atlas_cell_m = 0.02;   ///< pane atlas cell
+  double max_edge_m = 1.5;      ///< tessellation of the mesh (the sky term is carried per vertex)
+};
+
+class InteriorPass {
+public:
+  /// Needs a current GL 4.5 context; the scene (with an interior) must outlive the pass.
+  InteriorPass(const Scene& scene, const InteriorOptions& options = {});
+  const InteriorGeometry& geometry() const { return geometry_; }
+  const std::vector<InteriorWindow>& windows() const { return windows_; }
+  /// Size of a sun-map texel on the ground plane normal to the sun, metres.
+  double texel_m() const { return texel_m_; }
+  /// Updates the per-frame buffers and, when the sun moved, the sun maps. Leaves the caller's
+  /// framebuffer unbound: call before binding it for the frame.
+  void prepare(const InteriorLighting& light);
+  /// Draws the interior into the bound framebuffer with the camera's clip transform.
+  void draw(const glm::mat4& view_projection) const;
+
+private:
+  void draw_sun_maps();
+
+  const Scene& scene_;
+  InteriorOptions options_;
+  std::vector<InteriorWindow> windows_;
+  InteriorGeometry geometry_;
+  PaneAtlas atlas_;
+  Program program_, sunmap_;
+  Buffer vertices_, indices_, building_vertices_, building_indices_;
+  Buffer windows_buffer_, sky_factors_, beams_, pane_ranges_, pane_vertices_, atlas_cells_;
+  VertexArray vao_, building_vao_;
+  DepthMap interior_map_, building_map_;
+  std::size_t building_index_count_ = 0;
+  glm::dvec3 sun_{0, 0, 0};
+  bool sun_up_ = false;
+  glm::mat4 sun_clip_{1.0f}, sun_lookup_{1.0f};
+  double texel_m_ = 0, depth_m_ = 1;
+  glm::vec3 ambient_{0.0f};
+  std::vector<glm::vec3> sun_dirs_;
+};
+
+}  // namespace vitrail::gpu

@@ -1,0 +1,171 @@
+#version 450 core
+// vitrail: the interior lit by the windows (docs/interior.md), per fragment at p with normal n:
+//   E = E_direct + E_sky (per vertex, interior.vert) + E_interreflected (uniform, per frame)
+//   L = ρ / π · E   (Lambertian), written as linear sRGB radiance and luminance like glass.frag.
+// Direct: the ray p + t·sun leaves through the nearest window plane it crosses outward inside that
+// window's bounds. For each of the u_sun_sample_count directions over the sun's disk, the pane atlas
+// gives the pane at the crossing and its beam (XYZ W m-2, per frame); the cames darken it by the
+// share of the sun's footprint on the glass (a disk of radius t·tan(0.2665°)) that falls on the
+// came strip around the nearest border of the central pane; the interior sun map (piers, tracery,
+// jambs, walls) is filtered over the same footprint; the building's sun map at the crossing point
+// says whether the building outside shades it.
+#ifndef SUN_TAN_RADIUS
+#define SUN_TAN_RADIUS 0.004651  // tan(0.2665°): core kSunAngularRadiusDeg (injected by the C++ side)
+#endif
+#ifndef MAX_SUN_SAMPLES
+#define MAX_SUN_SAMPLES 16
+#endif
+const float PI = 3.14159265358979;
+
+struct WindowData {
+  vec4 center_came;
+  vec4 n_lox;
+  vec4 u_loy;
+  vec4 v_hix;
+  vec4 sky_hiy;
+  ivec4 atlas;
+};
+layout(std430, binding = 1) readonly buffer Windows { WindowData windows[]; };
+layout(std430, binding = 3) readonly buffer Beams { vec4 beam[]; };            // per pane, XYZ W m-2
+layout(std430, binding = 4) readonly buffer PaneVertexRanges { ivec2 pane_range[]; };  // first, count
+layout(std430, binding = 5) readonly buffer PaneVertices { vec2 pane_vertex[]; };     // (u, v) m
+layout(std430, binding = 6) readonly buffer AtlasCells { int atlas_cell[]; };         // pane or -1
+
+layout(location = 1) uniform int u_window_count;
+layout(location = 2) uniform vec3 u_sun;            // unit, toward the sun
+layout(location = 3) uniform int u_sun_sample_count;  // 0: the sun is down
+layout(location = 4) uniform vec3 u_ambient;        // interreflected irradiance, XYZ W m-2
+layout(location = 5) uniform mat4 u_sun_matrix;     // world -> sun map texture coordinates and depth in [0, 1]
+layout(location = 6) uniform float u_texel_m;       // sun-map texel, metres
+layout(location = 7) uniform float u_depth_m;       // metres per unit of sun-map depth
+layout(location = 8) uniform float u_atlas_cell_m;  // pane atlas cell, metres
+layout(location = 9) uniform int u_pcf_taps;        // interior shadow taps (1, 4 or 8)
+layout(location = 10) uniform vec3 u_sun_dirs[MAX_SUN_SAMPLES];
+layout(binding = 0) uniform sampler2DShadow u_interior_depth;
+layout(binding = 1) uniform sampler2DShadow u_building_depth;
+
+layout(location = 0) in vec3 v_world;
+layout(location = 1) in vec3 v_normal;
+layout(location = 2) flat in vec3 v_reflectance;
+layout(location = 3) flat in int v_surface;
+layout(location = 4) in vec3 v_sky;
+
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out int o_surface;
+layout(location = 2) out float o_sunlit;  // the share of the sun's disk that reaches p directly
+
+// IEC 61966-2-1 XYZ -> linear sRGB, as glass.frag.
+const mat3 XYZ_TO_LINEAR_SRGB = mat3(3.2406, -0.9689, 0.0557,
+                                     -1.5372, 1.8758, -0.2040,
+                                     -0.4986, 0.0415, 1.0570);
+
+int pane_at(int w, vec2 uv) {
+  WindowData d = windows[w];
+  ivec2 c = ivec2(floor((uv - vec2(d.n_lox.w, d.u_loy.w)) / u_atlas_cell_m));
+  if (c.x < 0 || c.y < 0 || c.x >= d.atlas.y || c.y >= d.atlas.z) return -1;
+  return atlas_cell[d.atlas.x + c.y * d.atlas.y + c.x];
+}
+
+float distance_to_border(int pane, vec2 q) {
+  ivec2 r = pane_range[pane];
+  float best = 1e30;
+  for (int k = 0; k < r.y; ++k) {
+    vec2 a = pane_vertex[r.x + k], b = pane_vertex[r.x + (k + 1) % r.y];
+    vec2 ab = b - a;
+    float t = clamp(dot(q - a, ab) / max(dot(ab, ab), 1e-20), 0.0, 1.0);
+    best = min(best, length(q - a - t * ab));
+  }
+  return best;
+}
+
+// Share of a disk of radius r (centre at x = 0) with coordinate below x.
+float disk_below(float x, float r) {
+  if (x <= -r) return 0.0;
+  if (x >= r) return 1.0;
+  float s = x / r;
+  return (PI - acos(s) + s * sqrt(1.0 - s * s)) / PI;
+}
+
+// Share of the sun's footprint (radius r) on the came strip |x| < h around a border at distance d.
+float came_cover(float d, float h, float r) {
+  if (r < 1e-6) return d < h ? 1.0 : 0.0;
+  return disk_below(h - d, r) - disk_below(-h - d, r);
+}
+
+float interior_visibility(vec3 p, vec3 n, float cos_p, float radius_m) {
+  float tan_p = min(sqrt(max(0.0, 1.0 - cos_p * cos_p)) / max(cos_p, 1e-3), 10.0);
+  vec3 q = p + n * u_texel_m;  // normal offset: out of the surface's own texels
+  vec4 s = u_sun_matrix * vec4(q, 1.0);
+  float ref = s.z - (u_texel_m * (1.0 + tan_p) + 0.01) / u_depth_m;
+  float r = max(radius_m, 0.5 * u_texel_m);
+  vec3 right = normalize(vec3(u_sun_matrix[0][0], u_sun_matrix[1][0], u_sun_matrix[2][0]));
+  if (u_pcf_taps <= 1) return texture(u_interior_depth, vec3(s.xy, ref));
+  // Taps on a ring at 0.7 r (the centroid radius of a disk's outer half) in texture units.
+  float rt = 0.7 * r / u_texel_m / float(textureSize(u_interior_depth, 0).x);
+  float sum = 0.0;
+  for (int k = 0; k < u_pcf_taps; ++k) {
+    float a = 2.0 * PI * (float(k) + 0.5) / float(u_pcf_taps);
+    sum += texture(u_interior_depth, vec3(s.xy + rt * vec2(cos(a), sin(a)), ref));
+  }
+  return sum / float(u_pcf_taps);
+}
+
+void main() {
+  vec3 n = normalize(v_normal);
+  vec3 p = v_world;
+  vec3 e = v_sky + u_ambient;
+  float sunlit = 0.0;
+  float cos_p = dot(n, u_sun);
+  if (u_sun_sample_count > 0 && cos_p > 0.0) {
+    int best = -1;
+    float t_best = 1e30;
+    vec2 uv_best = vec2(0.0);
+    for (int w = 0; w < u_window_count; ++w) {
+      WindowData d = windows[w];
+      float dn = dot(u_sun, d.n_lox.xyz);
+      if (dn <= 0.0) continue;
+      float t = dot(d.center_came.xyz - p, d.n_lox.xyz) / dn;
+      if (t <= 1e-4 || t >= t_best) continue;
+      vec3 q = p + t * u_sun - d.center_came.xyz;
+      vec2 uv = vec2(dot(q, d.u_loy.xyz), dot(q, d.v_hix.xyz));
+      if (uv.x < d.n_lox.w || uv.y < d.u_loy.w || uv.x > d.v_hix.w || uv.y > d.sky_hiy.w) continue;
+      best = w;
+      t_best = t;
+      uv_best = uv;
+    }
+    if (best >= 0) {
+      WindowData d = windows[best];
+      float radius = t_best * SUN_TAN_RADIUS;
+      float vis = interior_visibility(p, n, cos_p, radius);
+      if (vis > 0.0) {
+        vec3 q = p + t_best * u_sun;
+        vec4 s = u_sun_matrix * vec4(q, 1.0);
+        float dn = dot(u_sun, d.n_lox.xyz);
+        float tan_w = min(sqrt(max(0.0, 1.0 - dn * dn)) / dn, 20.0);
+        vis *= texture(u_building_depth, vec3(s.xy, s.z - (u_texel_m * (1.5 + 2.0 * tan_w) + 0.05) / u_depth_m));
+      }
+      if (vis > 0.0) {
+        vec3 sum = vec3(0.0);
+        for (int j = 0; j < u_sun_sample_count; ++j) {
+          vec3 dj = u_sun_dirs[j];
+          float dnj = dot(dj, d.n_lox.xyz);
+          if (dnj <= 0.0) continue;
+          float tj = dot(d.center_came.xyz - p, d.n_lox.xyz) / dnj;
+          vec3 qj = p + tj * dj - d.center_came.xyz;
+          int k = pane_at(best, vec2(dot(qj, d.u_loy.xyz), dot(qj, d.v_hix.xyz)));
+          if (k >= 0) sum += beam[k].xyz * max(0.0, dot(n, dj));
+        }
+        vec3 direct = sum / float(u_sun_sample_count);
+        int k0 = pane_at(best, uv_best);
+        float cover = k0 >= 0 ? came_cover(distance_to_border(k0, uv_best), d.center_came.w, radius) : 0.0;
+        float share = vis * (1.0 - cover);
+        e += direct * share;
+        sunlit = k0 >= 0 ? share : 0.0;
+      }
+    }
+  }
+  vec3 xyz = v_reflectance / PI * e;
+  o_color = vec4(XYZ_TO_LINEAR_SRGB * xyz, 683.0 * xyz.y);
+  o_surface = v_surface;
+  o_sunlit = sunlit;
+}

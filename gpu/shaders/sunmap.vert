@@ -1,0 +1,8 @@
+#version 450 core
+// vitrail: the interior's sun maps (gpu/interior_pass.h): opaque geometry seen from the sun through an
+// orthographic projection, depth only. Location 0 is the position of either vertex format
+// (InteriorVertex or the building's float3).
+layout(location = 0) in vec3 a_position;  // world ENU metres
+layout(location = 0) uniform mat4 u_sun_view_projection;
+
+void main() { gl_Position = u_sun_view_projection * vec4(a_position, 1.0); }

@@ -1,0 +1,144 @@
+// The GPU interior (gpu/interior_pass.h) against the CPU reference (core/interior_light.h): the
+// share of the sun reaching each floor point (the renderer's "sunlit" AOV on interior surfaces)
+// agrees within 0.02 more than two penumbra widths from a pool edge, and the pool's edges lie where
+// the reference puts them to within one image pixel plus one sun-map texel. docs/interior.md.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "core/frame.h"
+#include "core/interior_light.h"
+#include "gpu/context.h"
+#include "gpu/renderer.h"
+
+namespace vitrail::gpu {
+namespace {
+
+const std::filesystem::path kScenes = std::filesystem::path(VITRAIL_TESTS_DIR) / "scenes";
+
+SolarPosition sun_at(double azimuth, double elevation) {
+  SolarPosition p;
+  p.azimuth_deg = azimuth;
+  p.elevation_deg = elevation;
+  p.elevation_unrefracted_deg = elevation;
+  p.zenith_deg = 90 - elevation;
+  p.sun = enu_from_az_el(azimuth, elevation);
+  return p;
+}
+
+class InteriorGpu : public ::testing::Test {
+protected:
+  static void SetUpTestSuite() { context_ = std::make_unique<GlContext>(GlContext::headless()); }
+  static void TearDownTestSuite() { context_.reset(); }
+  void SetUp() override { context_->make_current(); }
+  static inline std::unique_ptr<GlContext> context_;
+};
+
+TEST_F(InteriorGpu, FloorPoolMatchesTheReference) {
+  const Scene scene = load_scene(kScenes / "box_pier.toml");
+  const FramePipeline pipeline(scene);
+  ASSERT_TRUE(pipeline.features().interior);
+  constexpr int kSize = 320;
+  Renderer renderer(scene, pipeline.features(), kSize, kSize);
+  // Straight down from just under the vault: the floor fills the view.
+  renderer.set_camera({{0, 0, 4.8}, {0, 0, 0}, 90});
+  const InteriorReference ref(scene);
+  for (const double azimuth : {170.0, 200.0}) {
+    const Frame frame = pipeline.at(sun_at(azimuth, 35));
+    const InteriorLighting& light = *frame.lighting.interior;
+    const RenderedFrame gpu = renderer.render(frame.lighting);
+    const CameraModel& camera = renderer.camera();
+    const double sun_z = light.sun.z, beam = light.beam[0].y;
+    const auto share = [&](glm::dvec3 p) { return ref.direct(p, {0, 0, 1}, light, 16).y / (beam * sun_z); };
+    // Away from edges: more than two penumbra widths (≤ 2 · 9 m · tan 0.2665° here) plus a texel.
+    const double margin = 2 * 2 * 9.0 * std::tan(0.2665 * 3.14159265358979 / 180) + renderer.interior()->texel_m();
+    std::size_t lit = 0, dark = 0;
+    double worst = 0;
+    for (int j = 0; j < kSize; j += 2)
+      for (int i = 0; i < kSize; i += 2) {
+        const std::size_t k = gpu.index(i, j);
+        if (gpu.surface[k] != kFloorSurface) continue;
+        const glm::dvec3 d = camera.ray(i, j);
+        const glm::dvec3 p = camera.position + d * (-camera.position.z / d.z) + glm::dvec3(0, 0, 1e-3);
+        const double c = share(p);
+        bool interior_of_region = true;
+        for (int a = 0; a < 48 && interior_of_region; ++a) {  // rings at margin/4, margin/2, margin
+          const double t = (a % 16) * 3.14159265358979 / 8, m = margin / (a < 16 ? 4 : a < 32 ? 2 : 1);
+          interior_of_region = std::abs(share(p + m * glm::dvec3(std::cos(t), std::sin(t), 0)) - c) < 1e-3;
+        }
+        if (!interior_of_region || (c > 1e-3 && c < 0.999)) continue;
+        (c > 0.5 ? lit : dark) += 1;
+        const double err = std::abs(static_cast<double>(gpu.sunlit[k]) - c);
+        worst = std::max(worst, err);
+      }
+    EXPECT_GT(lit, 300u) << azimuth;
+    EXPECT_GT(dark, 300u) << azimuth;
+    EXPECT_LE(worst, 0.02) << azimuth;
+
+    // The first pool edge met along a row of floor pixels: where the share crosses 1/2.
+    const auto crossing = [&](auto value) {
+      double prev = -1, prev_x = 0;
+      for (int i = 0; i < kSize; ++i) {
+        const glm::dvec3 d = camera.ray(i, kSize / 2 + 60);
+        const glm::dvec3 p = camera.position + d * (-camera.position.z / d.z);
+        if (gpu.surface[gpu.index(i, kSize / 2 + 60)] != kFloorSurface) {  // the pier hides the floor here
+          prev = -1;
+          continue;
+        }
+        const double v = value(i, p);
+        if (prev >= 0 && (prev < 0.5) != (v < 0.5)) return prev_x + (p.x - prev_x) * (0.5 - prev) / (v - prev);
+        prev = v;
+        prev_x = p.x;
+      }
+      return 1e9;
+    };
+    const double x_gpu = crossing([&](int i, glm::dvec3) { return static_cast<double>(gpu.sunlit[gpu.index(i, kSize / 2 + 60)]); });
+    const double x_cpu = crossing([&](int, glm::dvec3 p) { return share(p + glm::dvec3(0, 0, 1e-3)); });
+    const double pixel = 2 * 4.8 / kSize;
+    // (pixel: the floor footprint of a pixel at the image centre)
+    ASSERT_LT(std::abs(x_cpu), 100.0) << "the row must cross the pool, azimuth " << azimuth;
+    EXPECT_LE(std::abs(x_gpu - x_cpu), pixel + renderer.interior()->texel_m()) << azimuth;
+  }
+}
+
+TEST_F(InteriorGpu, ColourOfThePoolIsTheBeams) {
+  const Scene scene = load_scene(kScenes / "box_cobalt.toml");
+  const FramePipeline pipeline(scene);
+  Renderer renderer(scene, pipeline.features(), 160, 160);
+  renderer.set_camera({{0, 0, 4.8}, {0, 0, 0}, 90});
+  const Frame frame = pipeline.at(sun_at(180, 35));
+  const RenderedFrame gpu = renderer.render(frame.lighting);
+  // The floor point under the pool's centre: its colour is ρ/π (E_direct + E_sky + E_ir); the direct
+  // part dominates, and its chromaticity is the beam's: compare the pool's colour minus an unlit
+  // floor pixel's (same sky and interreflection to within their smooth variation).
+  const InteriorLighting& light = *frame.lighting.interior;
+  double best = 0;
+  std::size_t brightest = 0;
+  for (std::size_t k = 0; k < gpu.sunlit.size(); ++k)
+    if (gpu.surface[k] == kFloorSurface && gpu.sunlit[k] > 0.99 && gpu.luminance[k] > best) {
+      best = gpu.luminance[k];
+      brightest = k;
+    }
+  ASSERT_GT(best, 0);
+  const Rgb beam = xyz_to_linear_srgb(light.beam[0]);
+  const double bn = beam.r + beam.g + beam.b;
+  const double r = gpu.rgb[3 * brightest], g = gpu.rgb[3 * brightest + 1], b = gpu.rgb[3 * brightest + 2];
+  const double n = r + g + b;
+  EXPECT_NEAR(b / n, beam.b / bn, 0.05);  // sky light through the same glass is as blue
+  EXPECT_GT(b, 2 * r);
+}
+
+TEST_F(InteriorGpu, NoInteriorComputesNone) {
+  const Scene scene = load_scene(kScenes / "no_building.toml");
+  const FramePipeline pipeline(scene);
+  EXPECT_FALSE(pipeline.features().interior);
+  Renderer renderer(scene, pipeline.features(), 64, 48);
+  EXPECT_EQ(renderer.interior(), nullptr);
+  const Frame frame = pipeline.at(sun_at(180, 35));
+  EXPECT_FALSE(frame.lighting.interior.has_value());
+}
+
+}  // namespace
+}  // namespace vitrail::gpu
