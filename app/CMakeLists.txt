@@ -9,7 +9,9 @@ add_executable(vitrail
   gui_script.cpp
   gui_workers.cpp
   cmd_inspect.cpp
+  cmd_illuminance.cpp
   cmd_occlusion.cpp
+  sun_option.cpp
   cmd_render.cpp
   cmd_sun.cpp
   sun_batch.cpp
@@ -23,7 +25,7 @@ add_library(vitrail_image_io STATIC image_io.cpp)
 target_link_libraries(vitrail_image_io PUBLIC vitrail_core PRIVATE OpenEXR::OpenEXR vitrail_options)
 target_link_libraries(vitrail PRIVATE vitrail_image_io)
 # The time-lapse charts (SVG text, PNG through image_io's stb and temp-and-rename writer).
-add_library(vitrail_charts STATIC charts.cpp heatmap.cpp)
+add_library(vitrail_charts STATIC charts.cpp heatmap.cpp raster.cpp illuminance_plan.cpp)
 target_link_libraries(vitrail_charts PUBLIC vitrail_image_io PRIVATE vitrail_options)
 target_link_libraries(vitrail PRIVATE vitrail_charts)
 target_link_libraries(vitrail PRIVATE vitrail_gpu)

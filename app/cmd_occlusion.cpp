@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/sun_option.h"
 #include "core/civil_time.h"
 #include "core/error.h"
 #include "core/illuminance.h"
@@ -30,31 +31,12 @@ struct OcclusionOptions {
 void run(const OcclusionOptions& o) {
   if (o.format != "table" && o.format != "csv" && o.format != "json")
     throw InputError("--format '" + o.format + "': expected table, csv or json");
-  if (o.time.has_value() == o.sun.has_value()) throw InputError("give exactly one of --time ISO8601 and --sun AZ,EL");
   const Scene scene = load_scene(o.scene.empty() ? default_scene_path() : std::filesystem::path(o.scene));
-  const Zone zone = Zone::parse(scene.site.zone);
-
-  double azimuth = 0, elevation = 0, distance_au = 1;
-  Enu sun;
-  std::string when = "what-if (--sun)";
-  if (o.time) {
-    const Instant t = parse_iso8601(*o.time, zone);
-    const SolarPosition p = SolarCalculator(scene.site.observer, {}, scene.fidelity.solar).position(t);
-    azimuth = p.azimuth_deg;
-    elevation = p.elevation_deg;
-    distance_au = p.earth_sun_distance_au;
-    sun = p.sun;
-    when = format_iso8601(t, zone);
-  } else {
-    const auto comma = o.sun->find(',');
-    const auto az = parse_double(o.sun->substr(0, comma));
-    const auto el = comma == std::string::npos ? std::nullopt : parse_double(o.sun->substr(comma + 1));
-    if (!az || !el || *el < -90 || *el > 90)
-      throw InputError("--sun '" + *o.sun + "': expected AZIMUTH,ELEVATION in degrees (east of north; -90..90)");
-    azimuth = *az;
-    elevation = *el;
-    sun = enu_from_az_el(azimuth, elevation);
-  }
+  const SunChoice chosen = choose_sun(scene, o.time, o.sun);
+  const double azimuth = chosen.position.azimuth_deg, elevation = chosen.position.elevation_deg,
+               distance_au = chosen.position.earth_sun_distance_au;
+  const Enu sun = chosen.position.sun;
+  const std::string when = chosen.when;
   const Occlusion occlusion(scene);
   std::optional<CieSky> sky;
   if (scene.fidelity.sky == SkyModel::cie)

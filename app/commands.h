@@ -7,6 +7,7 @@ namespace vitrail::app {
 void add_bench_command(CLI::App& app);
 void add_glass_command(CLI::App& app);
 void add_gui_command(CLI::App& app);
+void add_illuminance_command(CLI::App& app);
 void add_inspect_command(CLI::App& app);
 void add_occlusion_command(CLI::App& app);
 void add_render_command(CLI::App& app);

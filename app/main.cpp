@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   vitrail::app::add_occlusion_command(app);
   vitrail::app::add_inspect_command(app);
   vitrail::app::add_render_command(app);
+  vitrail::app::add_illuminance_command(app);
   vitrail::app::add_bench_command(app);
   vitrail::app::add_timelapse_command(app);
   vitrail::app::add_gui_command(app);

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/occlusion.h"
+#include "core/parallel.h"
 
 namespace vitrail {
 
@@ -132,6 +133,46 @@ std::vector<Sensor> floor_sensors(const InteriorReference& reference, double spa
       if (!air) continue;
       out.push_back(s);
     }
+  return out;
+}
+
+SensorGrid::SensorGrid(const InteriorReference& reference, std::vector<Sensor> sensors)
+    : reference_(reference), sensors_(std::move(sensors)) {
+  const Scene& scene = reference.scene();
+  const std::size_t panes = scene.panes.size();
+  std::vector<std::vector<glm::dvec3>> world(panes);
+  for (std::size_t k = 0; k < panes; ++k) {
+    const InteriorWindow& win = reference.windows()[static_cast<std::size_t>(scene.panes[k].window)];
+    for (glm::dvec2 q : scene.panes[k].polygon) world[k].push_back(win.to_world(q));
+  }
+  pane_factors_.assign(sensors_.size() * panes, 0.f);
+  parallel_for(sensors_.size(), [&](std::size_t i) {
+    const Sensor& s = sensors_[i];
+    for (std::size_t k = 0; k < panes; ++k) {
+      const InteriorWindow& win = reference.windows()[static_cast<std::size_t>(scene.panes[k].window)];
+      if (glm::dot(s.position - win.center, win.n) < 0)
+        pane_factors_[i * panes + k] = static_cast<float>(projected_solid_angle(s.position, s.normal, world[k]));
+    }
+  });
+}
+
+std::vector<SensorLight> SensorGrid::evaluate(const InteriorLighting& light, int sun_samples) const {
+  const std::size_t panes = reference_.scene().panes.size();
+  VITRAIL_CHECK_OP(light.pane_sky.size(), ==, panes);
+  std::vector<SensorLight> out(sensors_.size());
+  const std::vector<glm::dvec3> dirs =
+      light.sun_up ? (sun_samples <= 1 ? std::vector<glm::dvec3>{light.sun} : sun_disk_directions(light.sun, sun_samples))
+                   : std::vector<glm::dvec3>{};
+  parallel_for(sensors_.size(), [&](std::size_t i) {
+    const Sensor& s = sensors_[i];
+    SensorLight& o = out[i];
+    for (const glm::dvec3& d : dirs) o.direct = sum(o.direct, reference_.direct_along(s.position, s.normal, d, light));
+    if (!dirs.empty()) o.direct = scaled(1.0 / static_cast<double>(dirs.size()), o.direct);
+    const float* f = &pane_factors_[i * panes];
+    for (std::size_t k = 0; k < panes; ++k)
+      if (f[k] > 0) o.sky = sum(o.sky, scaled(f[k], light.pane_sky[k]));
+    o.interreflected = light.interreflected;
+  });
   return out;
 }
 

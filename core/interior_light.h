@@ -59,4 +59,28 @@ struct Sensor {
 std::vector<Sensor> floor_sensors(const InteriorReference& reference, double spacing_m, double height_m,
                                   std::size_t max_sensors = 4'000'000);
 
+/// The light at one sensor, XYZ irradiance in W m⁻² (683 · Y is the illuminance in lux).
+struct SensorLight {
+  Xyz direct, sky, interreflected;
+  Xyz total() const {
+    return {direct.x + sky.x + interreflected.x, direct.y + sky.y + interreflected.y, direct.z + sky.z + interreflected.z};
+  }
+};
+
+/// Sensors with what does not change over a day cached: each sensor's exact Ω⊥ of every pane (the
+/// sky term's geometry), so an instant costs the direct rays and one multiply-add per pane.
+class SensorGrid {
+public:
+  /// The reference must outlive this.
+  SensorGrid(const InteriorReference& reference, std::vector<Sensor> sensors);
+  const std::vector<Sensor>& sensors() const { return sensors_; }
+  /// Every sensor's light for one frame, `sun_samples` directions over the sun's disk (in parallel).
+  std::vector<SensorLight> evaluate(const InteriorLighting& light, int sun_samples) const;
+
+private:
+  const InteriorReference& reference_;
+  std::vector<Sensor> sensors_;
+  std::vector<float> pane_factors_;  // sensors × panes, sensor-major, sr
+};
+
 }  // namespace vitrail

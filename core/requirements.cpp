@@ -33,6 +33,19 @@ SceneRequirements requirements(const Scene& s) {
                                             : std::to_string(f.spectral_samples) + " samples over 380-780 nm"});
   r.list.push_back({"cames", r.cames, r.cames ? std::string("lead cames drawn along pane borders")
                                               : std::string("every window has came_width = 0")});
+  r.interior = s.interior.has_value();
+  if (r.interior) {
+    const Interior& in = *s.interior;
+    std::string materials;
+    for (const InteriorMaterial& m : in.materials) materials += (materials.empty() ? "" : ", ") + m.name + " " + m.source;
+    r.list.push_back({"interior", true,
+                      in.mesh.file.filename().string() + ", " + std::to_string(in.mesh.triangle_count()) + " triangles, " +
+                          std::to_string(in.mesh.object_names.size()) + " objects; materials: " +
+                          (materials.empty() ? std::string("none (all default)") : materials) +
+                          "; direct sun through the panes, window sky, interreflection"});
+  } else {
+    r.list.push_back({"interior", false, "no interior mesh"});
+  }
   return r;
 }
 

@@ -10,7 +10,7 @@
 namespace vitrail {
 
 struct Requirement {
-  std::string model;  ///< "solar", "occlusion", "sky", "spectral", "cames"
+  std::string model;  ///< "solar", "occlusion", "sky", "spectral", "cames", "interior"
   bool on = true;
   std::string why;    ///< "no building mesh", "CIE general sky type 12 (clear)", …
 };
@@ -19,12 +19,13 @@ struct SceneRequirements {
   bool occlusion = false;  ///< a building mesh with triangles
   bool sky = false;        ///< fidelity sky = cie
   bool cames = false;      ///< some window has came_width > 0
+  bool interior = false;   ///< an [interior] mesh: the lit interior is rendered and sensors can be sampled
   int spectral_samples = 0;
   /// Worst-case shadow rays per frame (every pane facing the sun): panes × samples × sun samples.
   std::uint64_t shadow_rays_per_frame = 0;
   /// Sky-view rays, once per scene.
   std::uint64_t sky_rays_per_scene = 0;
-  std::vector<Requirement> list;  ///< in a fixed order: solar, occlusion, sky, spectral, cames
+  std::vector<Requirement> list;  ///< in a fixed order: solar, occlusion, sky, spectral, cames, interior
 };
 
 SceneRequirements requirements(const Scene& scene);

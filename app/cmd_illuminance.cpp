@@ -1,0 +1,140 @@
+// `vitrail illuminance`: the floor of a scene's interior in lux at one instant, on a grid of sensor
+// points, by the CPU reference (core/interior_light.h): CSV, a false-colour plan (PNG) or an EXR.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "app/commands.h"
+#include "app/illuminance_plan.h"
+#include "app/image_io.h"
+#include "app/sun_option.h"
+#include "core/error.h"
+#include "core/frame.h"
+#include "core/illuminance.h"
+#include "core/interior_light.h"
+#include "core/scene.h"
+#include "core/spectrum.h"
+#include "vitrail/version.h"
+
+namespace vitrail::app {
+
+namespace {
+
+struct IlluminanceOptions {
+  std::string scene;
+  std::optional<std::string> time, sun, out;
+  double grid = 0.5, height = 0.0;
+  std::string format = "csv";
+  int samples = 4;
+};
+
+std::string g6(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", std::isfinite(v) ? v : 0.0);
+  return buf;
+}
+
+void run(const IlluminanceOptions& o) {
+  if (o.format != "csv" && o.format != "png" && o.format != "exr")
+    throw InputError("--format '" + o.format + "': expected csv, png or exr");
+  if (o.format != "csv" && !o.out) throw InputError("--format " + o.format + " needs --out FILE");
+  if (o.samples < 1 || o.samples > 256) throw InputError("--samples must be 1..256 sun-disk directions");
+  const Scene scene = load_scene(o.scene.empty() ? default_scene_path() : std::filesystem::path(o.scene));
+  if (!scene.interior)
+    throw InputError(scene.file.string() + ": the scene has no [interior] mesh, so it has no floor to sample");
+  const SunChoice chosen = choose_sun(scene, o.time, o.sun);
+  const FramePipeline pipeline(scene);
+  const Frame frame = pipeline.at(chosen.position);
+  const InteriorReference reference(scene);
+  const SensorGrid grid(reference, floor_sensors(reference, o.grid, o.height));
+  if (grid.sensors().empty()) throw InputError(scene.file.string() + ": no floor found under the sensor grid");
+  const std::vector<SensorLight> light = grid.evaluate(*frame.lighting.interior, o.samples);
+  const auto lux = [](const Xyz& e) { return kMaxLuminousEfficacy * e.y; };
+
+  if (o.format == "csv") {
+    std::ostringstream csv;
+    csv << "x,y,z,illuminance_lux,direct_lux,sky_lux,interreflected_lux,r,g,b\n";
+    for (std::size_t i = 0; i < light.size(); ++i) {
+      const glm::dvec3 p = grid.sensors()[i].position;
+      const Xyz e = light[i].total();
+      const Rgb c = xyz_to_linear_srgb(e);
+      char line[256];
+      std::snprintf(line, sizeof line, "%.3f,%.3f,%.3f,%s,%s,%s,%s,%s,%s,%s\n", p.x, p.y, p.z, g6(lux(e)).c_str(),
+                    g6(lux(light[i].direct)).c_str(), g6(lux(light[i].sky)).c_str(), g6(lux(light[i].interreflected)).c_str(),
+                    g6(c.r).c_str(), g6(c.g).c_str(), g6(c.b).c_str());
+      csv << line;
+    }
+    if (o.out) write_file_atomically(*o.out, csv.str());
+    else std::cout << csv.str();
+    return;
+  }
+  if (o.format == "png") {
+    PlanImage plan;
+    plan.sensors = grid.sensors();
+    for (const SensorLight& l : light) plan.lux.push_back(lux(l.total()));
+    plan.spacing_m = o.grid;
+    plan.windows = reference.windows();
+    char title[200];
+    std::snprintf(title, sizeof title, "%s, %s, sun azimuth %.1f deg elevation %.1f deg, sensors %.2f m above the floor",
+                  scene.site.name.c_str(), chosen.when.c_str(), chosen.position.azimuth_deg, chosen.position.elevation_deg,
+                  o.height);
+    plan.title = title;
+    write_plan_png(*o.out, plan);
+    return;
+  }
+  // EXR: one pixel per grid point (row 0 north), through the frame writer: rgb is the linear sRGB of
+  // the light scaled so that 0.2126 R + 0.7152 G + 0.0722 B is the illuminance in lux, the
+  // "luminance" channel holds that illuminance, "sunlit" its direct share; points without floor are 0.
+  double x0 = 1e300, y1 = -1e300, x1 = -1e300, y0 = 1e300;
+  for (const Sensor& s : grid.sensors()) {
+    x0 = std::min(x0, s.position.x), x1 = std::max(x1, s.position.x);
+    y0 = std::min(y0, s.position.y), y1 = std::max(y1, s.position.y);
+  }
+  FrameImage img;
+  img.width = static_cast<int>(std::lround((x1 - x0) / o.grid)) + 1;
+  img.height = static_cast<int>(std::lround((y1 - y0) / o.grid)) + 1;
+  const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
+  img.rgb.assign(3 * n, 0.f);
+  img.luminance.assign(n, 0.f);
+  img.sunlit.assign(n, 0.f);
+  img.pane.assign(n, -1);
+  for (std::size_t i = 0; i < light.size(); ++i) {
+    const glm::dvec3 p = grid.sensors()[i].position;
+    const auto col = static_cast<std::size_t>(std::lround((p.x - x0) / o.grid));
+    const auto row = static_cast<std::size_t>(std::lround((y1 - p.y) / o.grid));
+    const std::size_t k = row * static_cast<std::size_t>(img.width) + col;
+    const Xyz e = light[i].total();
+    const Rgb c = xyz_to_linear_srgb(e);
+    img.rgb[3 * k] = static_cast<float>(kMaxLuminousEfficacy * c.r);
+    img.rgb[3 * k + 1] = static_cast<float>(kMaxLuminousEfficacy * c.g);
+    img.rgb[3 * k + 2] = static_cast<float>(kMaxLuminousEfficacy * c.b);
+    img.luminance[k] = static_cast<float>(lux(e));
+    img.sunlit[k] = e.y > 0 ? static_cast<float>(light[i].direct.y / e.y) : 0.f;
+  }
+  img.metadata["vitrail"] = kVersion;
+  img.metadata["scene"] = scene.file.string();
+  img.metadata["time"] = chosen.when;
+  img.metadata["channels"] = "R,G,B: linear sRGB of the light, scaled so that its luminance weights give lux; Y: illuminance lux; sunlit: direct share";
+  img.metadata["grid"] = "west edge x = " + g6(x0) + " m, north edge y = " + g6(y1) + " m, spacing " + g6(o.grid) + " m";
+  write_exr(*o.out, img, false);
+}
+
+}  // namespace
+
+void add_illuminance_command(CLI::App& app) {
+  auto o = std::make_shared<IlluminanceOptions>();
+  CLI::App* cmd = app.add_subcommand("illuminance", "The interior's floor in lux at one instant, on a grid of sensors");
+  cmd->add_option("scene", o->scene, "Scene file with an [interior] (default: the bundled St. Vitus scene)");
+  cmd->add_option("--time", o->time, "Instant, ISO 8601 (local time of the scene's zone unless it has an offset)");
+  cmd->add_option("--sun", o->sun, "What-if sun position AZ,EL in degrees (east of north, elevation)");
+  cmd->add_option("--grid", o->grid, "Sensor spacing, metres (0.05..50)")->capture_default_str();
+  cmd->add_option("--height", o->height, "Sensor height above the floor, metres (0..100)")->capture_default_str();
+  cmd->add_option("--format", o->format, "csv, png (false-colour plan) or exr")->capture_default_str();
+  cmd->add_option("--samples", o->samples, "Directions over the sun's disk per sensor (1..256)")->capture_default_str();
+  cmd->add_option("--out", o->out, "Output file (default for csv: standard output)");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace vitrail::app
