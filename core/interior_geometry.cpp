@@ -35,6 +35,29 @@ Polygon convex_hull(std::vector<glm::dvec2> p) {
   return hull;
 }
 
+// The point of edge pq nearest to parameter s ∈ [0, 1] among its n + 1 equally spaced points, computed
+// from the lexicographically smaller endpoint, so edge qp gives the same bits.
+glm::dvec3 edge_point(glm::dvec3 p, glm::dvec3 q, int n, double s) {
+  int k = static_cast<int>(std::lround(s * n));
+  const bool flip = q.x < p.x || (q.x == p.x && (q.y < p.y || (q.y == p.y && q.z < p.z)));
+  if (flip) {
+    std::swap(p, q);
+    k = n - k;
+  }
+  if (k == 0) return p;
+  if (k == n) return q;
+  return p + (q - p) * (static_cast<double>(k) / n);
+}
+
+// At most `count` of the hull's vertices, evenly by index (the generators' arcs are evenly spaced): the
+// sky term's outline. An inscribed 24-gon has 1.1 % less area than its circle.
+Polygon simplified(const Polygon& hull, std::size_t count) {
+  if (hull.size() <= count) return hull;
+  Polygon out;
+  for (std::size_t k = 0; k < count; ++k) out.push_back(hull[k * hull.size() / count]);
+  return out;
+}
+
 }  // namespace
 
 std::vector<InteriorWindow> interior_windows(const Scene& scene) {
@@ -66,8 +89,8 @@ std::vector<InteriorWindow> interior_windows(const Scene& scene) {
 double projected_solid_angle(glm::dvec3 p, glm::dvec3 n, std::span<const glm::dvec3> polygon) {
   // Clip to the half-space above the tangent plane (Sutherland-Hodgman against one plane).
   constexpr double kEps = 1e-9;
-  std::vector<glm::dvec3> clipped;
-  clipped.reserve(polygon.size() + 1);
+  thread_local std::vector<glm::dvec3> clipped;  // no allocation per call once warm
+  clipped.clear();
   for (std::size_t i = 0; i < polygon.size(); ++i) {
     const glm::dvec3 a = polygon[i], b = polygon[(i + 1) % polygon.size()];
     const double da = glm::dot(a - p, n) - kEps, db = glm::dot(b - p, n) - kEps;
@@ -172,18 +195,31 @@ InteriorGeometry build_interior_geometry(const Scene& scene, std::span<const Int
     const glm::dvec3 a = m.vertices[m.triangles[3 * t]], b = m.vertices[m.triangles[3 * t + 1]],
                      c = m.vertices[m.triangles[3 * t + 2]];
     const glm::dvec3 normal = glm::normalize(glm::cross(b - a, c - a));
-    const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
-    const int level = std::max(1, static_cast<int>(std::ceil(longest / max_edge_m)));
+    // Each edge is cut into segments by its own length alone, so the two triangles sharing it cut it
+    // alike; the points are computed from the edge's endpoints in a fixed order (the same bits on
+    // both sides), so the tessellation is watertight.
+    const auto segments = [&](glm::dvec3 p, glm::dvec3 q) {
+      return std::max(1, static_cast<int>(std::ceil(glm::length(q - p) / max_edge_m)));
+    };
+    const int n_ab = segments(a, b), n_bc = segments(b, c), n_ca = segments(c, a);
+    const int level = std::max({n_ab, n_bc, n_ca});
     const std::array<double, 3> r = in.reflectance(t);
     const std::int32_t surface = in.triangle_is_floor[t] ? kFloorSurface : kStoneSurface;
-    // Barycentric grid: vertex (i, j) = a + (b − a) i/L + (c − a) j/L for i + j ≤ L.
+    // Barycentric grid: vertex (i, j) = a + (b − a) i/L + (c − a) j/L for i + j ≤ L; a vertex on an
+    // edge cut into n < L segments moves to that edge's nearest point.
     const auto base = static_cast<std::uint32_t>(g.vertices.size());
     std::vector<std::uint32_t> row_start(static_cast<std::size_t>(level) + 2);
+    std::vector<glm::dvec3> grid;
     std::uint32_t next = base;
     for (int j = 0; j <= level; ++j) {
       row_start[static_cast<std::size_t>(j)] = next;
       for (int i = 0; i + j <= level; ++i) {
-        const glm::dvec3 q = a + (b - a) * (static_cast<double>(i) / level) + (c - a) * (static_cast<double>(j) / level);
+        glm::dvec3 q;
+        if (j == 0) q = edge_point(a, b, n_ab, static_cast<double>(i) / level);
+        else if (i == 0) q = edge_point(c, a, n_ca, static_cast<double>(level - j) / level);
+        else if (i + j == level) q = edge_point(b, c, n_bc, static_cast<double>(j) / level);
+        else q = a + (b - a) * (static_cast<double>(i) / level) + (c - a) * (static_cast<double>(j) / level);
+        grid.push_back(q);
         InteriorVertex v{};
         for (int k = 0; k < 3; ++k) {
           v.position[k] = static_cast<float>(q[k]);
@@ -196,25 +232,33 @@ InteriorGeometry build_interior_geometry(const Scene& scene, std::span<const Int
       }
     }
     const auto at = [&](int i, int j) { return row_start[static_cast<std::size_t>(j)] + static_cast<std::uint32_t>(i); };
+    const auto add = [&](std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+      const glm::dvec3 &px = grid[x - base], &py = grid[y - base], &pz = grid[z - base];
+      if (px == py || py == pz || pz == px) return;  // collapsed onto a coarser edge
+      g.indices.insert(g.indices.end(), {x, y, z});
+    };
     for (int j = 0; j < level; ++j)
       for (int i = 0; i + j < level; ++i) {
-        g.indices.insert(g.indices.end(), {at(i, j), at(i + 1, j), at(i, j + 1)});
-        if (i + j + 1 < level) g.indices.insert(g.indices.end(), {at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+        add(at(i, j), at(i + 1, j), at(i, j + 1));
+        if (i + j + 1 < level) add(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
       }
   }
   // Sky factors: the windows' outlines in world space, then Ω⊥ per vertex and window.
   std::vector<std::vector<glm::dvec3>> outlines;
   for (const InteriorWindow& w : windows) {
     std::vector<glm::dvec3> o;
-    for (glm::dvec2 q : w.outline) o.push_back(w.to_world(q));
+    for (glm::dvec2 q : simplified(w.outline, kSkyOutlineVertices)) o.push_back(w.to_world(q));
     outlines.push_back(std::move(o));
   }
+  std::vector<double> radius(windows.size(), 0.0);  // bounding spheres about the centres, to skip early
+  for (std::size_t w = 0; w < windows.size(); ++w)
+    for (const glm::dvec3& q : outlines[w]) radius[w] = std::max(radius[w], glm::length(q - windows[w].center));
   g.sky_factors.assign(g.vertices.size() * windows.size(), 0.f);
   parallel_for(g.vertices.size(), [&](std::size_t i) {
     const InteriorVertex& v = g.vertices[i];
     const glm::dvec3 p{v.position[0], v.position[1], v.position[2]}, n{v.normal[0], v.normal[1], v.normal[2]};
     for (std::size_t w = 0; w < windows.size(); ++w)  // a window lights only the side its −n faces
-      if (glm::dot(p - windows[w].center, windows[w].n) < 0)
+      if (glm::dot(p - windows[w].center, windows[w].n) < 0 && glm::dot(windows[w].center - p, n) > -radius[w])
         g.sky_factors[i * windows.size() + w] = static_cast<float>(projected_solid_angle(p, n, outlines[w]));
   });
   return g;

@@ -40,6 +40,9 @@ struct InteriorWindow {
 /// term then overstates that window's area, docs/interior.md).
 std::vector<InteriorWindow> interior_windows(const Scene& scene);
 
+/// The sky term's window outlines keep at most this many of the hull's vertices (interior_geometry.cpp).
+inline constexpr std::size_t kSkyOutlineVertices = 24;
+
 /// Ω⊥ of a planar polygon (world points, either winding) seen from p with unit normal n, clipped to
 /// the half-space (x − p) · n > 0. Steradians, in [0, π].
 double projected_solid_angle(glm::dvec3 p, glm::dvec3 n, std::span<const glm::dvec3> polygon);
@@ -84,9 +87,9 @@ struct InteriorGeometry {
   std::array<double, 3> mean_reflectance{0, 0, 0};  ///< area-weighted, per X, Y, Z channel
   glm::dvec3 lo{0}, hi{0};                       ///< bounds of the interior mesh
 };
-/// Splits every triangle of the interior mesh into a regular grid of sub-triangles with edges of at
-/// most `max_edge_m` and computes the sky factors of every vertex (in parallel). The scene must have
-/// an interior.
+/// Splits every triangle of the interior mesh into sub-triangles with edges of at most about
+/// `max_edge_m` (each edge cut by its own length, so neighbours share their edge points: no cracks)
+/// and computes the sky factors of every vertex (in parallel). The scene must have an interior.
 InteriorGeometry build_interior_geometry(const Scene& scene, std::span<const InteriorWindow> windows, double max_edge_m);
 
 /// Area and area-weighted reflectance of the interior (what the interreflection estimate needs),

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <set>
 
 #include <GeographicLib/Math.hpp>
@@ -34,6 +35,47 @@ WindowFrame WindowFrame::from(double azimuth_deg, double tilt_deg) {
   f.v = glm::normalize(v);
   f.u = glm::cross(f.v, f.n);
   return f;
+}
+
+std::vector<std::string> view_names(const Scene& scene) {
+  std::vector<std::string> names = {"default"};
+  for (const NamedView& v : scene.views) names.push_back(v.name);
+  names.push_back("plan");
+  return names;
+}
+
+Camera view_camera(const Scene& scene, const std::string& name) {
+  if (name.empty() || name == "default") return scene.camera;
+  for (const NamedView& v : scene.views)
+    if (v.name == name) return v.camera;
+  if (name != "plan") {
+    const std::vector<std::string> names = view_names(scene);
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw InputError("--view '" + name + "': the scene has the views " + list + did_you_mean(name, names));
+  }
+  glm::dvec3 lo(1e300), hi(-1e300);
+  const auto grow = [&](glm::dvec3 p) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  };
+  if (scene.interior)
+    for (glm::vec3 v : scene.interior->mesh.vertices) grow(glm::dvec3(v));
+  else
+    for (const Pane& p : scene.panes)
+      for (glm::dvec2 q : p.polygon) grow(scene.windows[static_cast<std::size_t>(p.window)].frame.to_world(scene.windows[static_cast<std::size_t>(p.window)].center, q));
+  // From 100 extents up, the interior's height changes the scale by (height / distance) < 1 %.
+  const double extent = std::max({hi.x - lo.x, hi.y - lo.y, 1.0});
+  const double distance = 100 * std::max(extent, hi.z - lo.z);
+  const glm::dvec3 centre = (lo + hi) / 2.0;
+  Camera c;
+  c.position = {centre.x, centre.y, hi.z + distance};
+  c.look_at = {centre.x, centre.y, lo.z};
+  // Fit the plan in a 16:9 frame with a 4 % margin.
+  const double half_height = 0.52 * std::max(hi.y - lo.y, (hi.x - lo.x) * 9.0 / 16.0);
+  c.fov_deg = 2 * std::atan(half_height / (distance + hi.z - lo.z)) * 180 / std::numbers::pi;
+  c.near_m = 0.9 * distance;
+  return c;
 }
 
 std::filesystem::path default_scene_path() { return data_dir() / "scenes" / "st-vitus.toml"; }

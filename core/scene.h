@@ -48,6 +48,7 @@ struct Camera {
   glm::dvec3 position{0, 0, 1.7};
   glm::dvec3 look_at{0, 10, 5};
   double fov_deg = 60;  ///< vertical
+  double near_m = 0.05;  ///< near clip plane (the plan view's distant camera sets it close to the roof)
 };
 
 /// A named viewpoint of the scene (`[[view]]`, chosen with --view NAME). "plan" is built in
@@ -105,6 +106,14 @@ struct Scene {
   std::optional<Interior> interior;
   Fidelity fidelity;
 };
+
+/// The camera of a named view: "default" (or "") the scene's [camera], a [[view]] by name, or "plan":
+/// straight down from far above the interior (or the windows) with a narrow field, so the plan's
+/// scale varies by under 1 % over the interior's height (a near-orthographic view; north is up).
+/// InputError naming the views there are, with a suggestion.
+Camera view_camera(const Scene& scene, const std::string& name);
+/// The names view_camera() accepts for this scene.
+std::vector<std::string> view_names(const Scene& scene);
 
 /// Loads and validates a scene file (glass names against the bundled library). Throws InputError.
 Scene load_scene(const std::filesystem::path& file);

@@ -76,6 +76,11 @@ WindowGeometry build_window_geometry(const Scene& scene, double margin_m) {
     lo = glm::min(lo, q);
     hi = glm::max(hi, q);
   }
+  if (scene.interior)  // the far plane must reach the interior's farthest wall too
+    for (glm::vec3 v : scene.interior->mesh.vertices) {
+      lo = glm::min(lo, glm::dvec3(v));
+      hi = glm::max(hi, glm::dvec3(v));
+    }
   g.box_min = lo - margin_m;
   g.box_max = hi + margin_m;
 
@@ -182,7 +187,7 @@ CameraModel camera_for(const Camera& camera, const WindowGeometry& geometry, int
                        (k & 4) ? geometry.box_max.z : geometry.box_min.z};
     far_m = std::max(far_m, glm::length(q - camera.position));
   }
-  return CameraModel::from(camera, width, height, 0.05, 1.01 * far_m + 1.0);
+  return CameraModel::from(camera, width, height, camera.near_m, 1.01 * far_m + 1.0);
 }
 
 }  // namespace vitrail

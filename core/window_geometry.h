@@ -46,7 +46,8 @@ struct WindowGeometry {
   glm::dvec3 box_min{0}, box_max{0};             ///< the enclosure
 };
 
-/// The enclosure is the axis-aligned box around the camera position and every pane and came vertex,
+/// The enclosure is the axis-aligned box around the camera position and every pane and came vertex
+/// (and the interior mesh, when the scene has one: the renderers then draw the interior instead),
 /// grown by `margin_m` on every side: it is behind every window seen from the camera, so it only fills
 /// the rest of the view with black (id kEnclosureSurface), exactly as the cleared framebuffer would.
 WindowGeometry build_window_geometry(const Scene& scene, double margin_m = 1.0);

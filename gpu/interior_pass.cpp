@@ -18,6 +18,7 @@ namespace vitrail::gpu {
 namespace {
 
 constexpr int kMaxSunSamples = 16;  // interior.frag MAX_SUN_SAMPLES
+constexpr int kMaxWindows = 64;     // interior.vert/frag MAX_WINDOWS
 
 // interior.vert/frag WindowData, std430: 96 bytes.
 struct WindowData {
@@ -38,10 +39,10 @@ void put(float* out, glm::dvec3 v, double w) {
 }
 
 Program interior_program() {
-  char defines[160];
-  std::snprintf(defines, sizeof defines, "#define SUN_TAN_RADIUS %.9g\n#define MAX_SUN_SAMPLES %d\n#line 2\n",
-                std::tan(kSunRadiusDeg * 3.14159265358979323846 / 180.0), kMaxSunSamples);
-  const Shader vert = Shader::embedded("interior.vert");
+  char defines[200];
+  std::snprintf(defines, sizeof defines, "#define SUN_TAN_RADIUS %.9g\n#define MAX_SUN_SAMPLES %d\n#define MAX_WINDOWS %d\n#line 2\n",
+                std::tan(kSunRadiusDeg * 3.14159265358979323846 / 180.0), kMaxSunSamples, kMaxWindows);
+  const Shader vert(GL_VERTEX_SHADER, shader_with_prelude(shaders::shader_source("interior.vert"), defines), "interior.vert");
   const Shader frag(GL_FRAGMENT_SHADER, shader_with_prelude(shaders::shader_source("interior.frag"), defines),
                     "interior.frag");
   return Program({std::cref(vert), std::cref(frag)});
@@ -49,7 +50,7 @@ Program interior_program() {
 
 std::vector<WindowData> window_data(std::span<const InteriorWindow> windows, const PaneAtlas& atlas,
                                     const std::vector<Xyz>* sky) {
-  std::vector<WindowData> out(std::max<std::size_t>(1, windows.size()));
+  std::vector<WindowData> out(kMaxWindows);  // the uniform block's whole array
   for (std::size_t w = 0; w < windows.size(); ++w) {
     const InteriorWindow& win = windows[w];
     WindowData& d = out[w];
@@ -89,6 +90,9 @@ InteriorPass::InteriorPass(const Scene& scene, const InteriorOptions& options)
       sunmap_(Program::embedded({"sunmap.vert", "sunmap.frag"})),
       interior_map_(options.sun_map_size),
       building_map_(options.sun_map_size) {
+  if (windows_.size() > static_cast<std::size_t>(kMaxWindows))
+    throw InputError("the interior renderer takes at most " + std::to_string(kMaxWindows) + " windows (the scene has " +
+                     std::to_string(windows_.size()) + ")");
   if (options.sun_samples < 1 || options.sun_samples > kMaxSunSamples)
     throw InputError("interior sun samples must be 1.." + std::to_string(kMaxSunSamples));
   if (options.pcf_taps != 1 && options.pcf_taps != 4 && options.pcf_taps != 8)
@@ -191,6 +195,25 @@ void InteriorPass::draw_sun_maps() {
 }
 
 void InteriorPass::draw(const glm::mat4& view_projection) const {
+  vao_.bind();
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  // Depth first (position only), so the lighting below runs once per pixel, not once per layer.
+  sunmap_.use();
+  glUniformMatrix4fv(0, 1, GL_FALSE, glm::value_ptr(view_projection));
+  glColorMaski(0, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glColorMaski(2, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glDepthFunc(GL_LESS);
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(geometry_.indices.size()), GL_UNSIGNED_INT, nullptr);
+  glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glColorMaski(2, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
   program_.use();
   glUniformMatrix4fv(0, 1, GL_FALSE, glm::value_ptr(view_projection));
   glUniform1i(1, static_cast<GLint>(windows_.size()));
@@ -205,20 +228,15 @@ void InteriorPass::draw(const glm::mat4& view_projection) const {
   if (!sun_dirs_.empty()) glUniform3fv(10, static_cast<GLsizei>(sun_dirs_.size()), glm::value_ptr(sun_dirs_.front()));
   glBindTextureUnit(0, interior_map_.texture());
   glBindTextureUnit(1, building_map_.texture());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, windows_buffer_.id());
+  glBindBufferBase(GL_UNIFORM_BUFFER, 0, windows_buffer_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, sky_factors_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, beams_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, pane_ranges_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, pane_vertices_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, atlas_cells_.id());
-  vao_.bind();
-  glEnable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
-  glFrontFace(GL_CCW);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDisable(GL_POLYGON_OFFSET_FILL);
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(geometry_.indices.size()), GL_UNSIGNED_INT, nullptr);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
 }
 
 }  // namespace vitrail::gpu

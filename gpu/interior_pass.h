@@ -20,7 +20,7 @@ struct InteriorOptions {
   int sun_samples = 4;          ///< directions over the sun's disk for the pane colours (1..16)
   int pcf_taps = 4;             ///< interior shadow taps (1, 4 or 8), each a 2×2 bilinear comparison
   double atlas_cell_m = 0.02;   ///< pane atlas cell
-  double max_edge_m = 1.5;      ///< tessellation of the mesh (the sky term is carried per vertex)
+  double max_edge_m = 2.0;       ///< tessellation of the mesh (the sky term is carried per vertex)
 };
 
 class InteriorPass {

@@ -17,6 +17,10 @@
 #endif
 const float PI = 3.14159265358979;
 
+#ifndef MAX_WINDOWS
+#define MAX_WINDOWS 64  // gpu/interior_pass.cpp kMaxWindows
+#endif
+
 struct WindowData {
   vec4 center_came;
   vec4 n_lox;
@@ -25,7 +29,7 @@ struct WindowData {
   vec4 sky_hiy;
   ivec4 atlas;
 };
-layout(std430, binding = 1) readonly buffer Windows { WindowData windows[]; };
+layout(std140, binding = 0) uniform Windows { WindowData windows[MAX_WINDOWS]; };
 layout(std430, binding = 3) readonly buffer Beams { vec4 beam[]; };            // per pane, XYZ W m-2
 layout(std430, binding = 4) readonly buffer PaneVertexRanges { ivec2 pane_range[]; };  // first, count
 layout(std430, binding = 5) readonly buffer PaneVertices { vec2 pane_vertex[]; };     // (u, v) m
@@ -99,7 +103,8 @@ float interior_visibility(vec3 p, vec3 n, float cos_p, float radius_m) {
   float ref = s.z - (u_texel_m * (1.0 + tan_p) + 0.01) / u_depth_m;
   float r = max(radius_m, 0.5 * u_texel_m);
   vec3 right = normalize(vec3(u_sun_matrix[0][0], u_sun_matrix[1][0], u_sun_matrix[2][0]));
-  if (u_pcf_taps <= 1) return texture(u_interior_depth, vec3(s.xy, ref));
+  // A footprint inside one texel: the 2×2 bilinear comparison alone is as good as more taps.
+  if (u_pcf_taps <= 1 || r <= u_texel_m) return texture(u_interior_depth, vec3(s.xy, ref));
   // Taps on a ring at 0.7 r (the centroid radius of a disk's outer half) in texture units.
   float rt = 0.7 * r / u_texel_m / float(textureSize(u_interior_depth, 0).x);
   float sum = 0.0;
@@ -121,14 +126,16 @@ void main() {
     float t_best = 1e30;
     vec2 uv_best = vec2(0.0);
     for (int w = 0; w < u_window_count; ++w) {
-      WindowData d = windows[w];
-      float dn = dot(u_sun, d.n_lox.xyz);
+      vec4 nw = windows[w].n_lox;
+      float dn = dot(u_sun, nw.xyz);
       if (dn <= 0.0) continue;
-      float t = dot(d.center_came.xyz - p, d.n_lox.xyz) / dn;
+      vec3 c = windows[w].center_came.xyz;
+      float t = dot(c - p, nw.xyz) / dn;
       if (t <= 1e-4 || t >= t_best) continue;
-      vec3 q = p + t * u_sun - d.center_came.xyz;
-      vec2 uv = vec2(dot(q, d.u_loy.xyz), dot(q, d.v_hix.xyz));
-      if (uv.x < d.n_lox.w || uv.y < d.u_loy.w || uv.x > d.v_hix.w || uv.y > d.sky_hiy.w) continue;
+      vec3 q = p + t * u_sun - c;
+      vec4 uw = windows[w].u_loy, vw = windows[w].v_hix;
+      vec2 uv = vec2(dot(q, uw.xyz), dot(q, vw.xyz));
+      if (uv.x < nw.w || uv.y < uw.w || uv.x > vw.w || uv.y > windows[w].sky_hiy.w) continue;
       best = w;
       t_best = t;
       uv_best = uv;
@@ -144,23 +151,29 @@ void main() {
         float tan_w = min(sqrt(max(0.0, 1.0 - dn * dn)) / dn, 20.0);
         vis *= texture(u_building_depth, vec3(s.xy, s.z - (u_texel_m * (1.5 + 2.0 * tan_w) + 0.05) / u_depth_m));
       }
-      if (vis > 0.0) {
-        vec3 sum = vec3(0.0);
-        for (int j = 0; j < u_sun_sample_count; ++j) {
-          vec3 dj = u_sun_dirs[j];
-          float dnj = dot(dj, d.n_lox.xyz);
-          if (dnj <= 0.0) continue;
-          float tj = dot(d.center_came.xyz - p, d.n_lox.xyz) / dnj;
-          vec3 qj = p + tj * dj - d.center_came.xyz;
-          int k = pane_at(best, vec2(dot(qj, d.u_loy.xyz), dot(qj, d.v_hix.xyz)));
-          if (k >= 0) sum += beam[k].xyz * max(0.0, dot(n, dj));
+      int k0 = vis > 0.0 ? pane_at(best, uv_best) : -1;
+      if (k0 >= 0) {
+        float border = distance_to_border(k0, uv_best);
+        vec3 direct;
+        if (border > radius + d.center_came.w) {
+          // The whole footprint lies in one pane: its beam, no sampling.
+          direct = beam[k0].xyz * cos_p;
+        } else {
+          vec3 sum = vec3(0.0);
+          for (int j = 0; j < u_sun_sample_count; ++j) {
+            vec3 dj = u_sun_dirs[j];
+            float dnj = dot(dj, d.n_lox.xyz);
+            if (dnj <= 0.0) continue;
+            float tj = dot(d.center_came.xyz - p, d.n_lox.xyz) / dnj;
+            vec3 qj = p + tj * dj - d.center_came.xyz;
+            int k = pane_at(best, vec2(dot(qj, d.u_loy.xyz), dot(qj, d.v_hix.xyz)));
+            if (k >= 0) sum += beam[k].xyz * max(0.0, dot(n, dj));
+          }
+          direct = sum / float(u_sun_sample_count);
         }
-        vec3 direct = sum / float(u_sun_sample_count);
-        int k0 = pane_at(best, uv_best);
-        float cover = k0 >= 0 ? came_cover(distance_to_border(k0, uv_best), d.center_came.w, radius) : 0.0;
-        float share = vis * (1.0 - cover);
+        float share = vis * (1.0 - came_cover(border, d.center_came.w, radius));
         e += direct * share;
-        sunlit = k0 >= 0 ? share : 0.0;
+        sunlit = share;
       }
     }
   }

@@ -9,10 +9,17 @@ layout(location = 1) in vec3 a_normal;       // unit, toward the room           
 layout(location = 2) in vec3 a_reflectance;  // per X, Y, Z                            (offset 24)
 layout(location = 3) in int a_surface;       // kStoneSurface or kFloorSurface          (offset 36)
 
+invariant gl_Position;  // the same depth in the depth pre-pass and the shading pass
+
 layout(location = 0) uniform mat4 u_view_projection;
 layout(location = 1) uniform int u_window_count;
 
-// gpu/interior_pass.cpp WindowData, std430, 96 bytes per window.
+// gpu/interior_pass.cpp WindowData, std140 (the same bytes as std430 here), 96 bytes per window, in a
+// uniform block: llvmpipe reads uniform blocks far faster than storage buffers in the per-pixel loop.
+#ifndef MAX_WINDOWS
+#define MAX_WINDOWS 64  // gpu/interior_pass.cpp kMaxWindows
+#endif
+
 struct WindowData {
   vec4 center_came;  // xyz: centre (m); w: half came width (m)
   vec4 n_lox;        // xyz: outward normal; w: outline bounds lo.x (m)
@@ -21,7 +28,7 @@ struct WindowData {
   vec4 sky_hiy;      // xyz: transmitted sky radiance, XYZ W m-2 sr-1 (per frame); w: hi.y
   ivec4 atlas;       // x: first cell, y: width, z: height (cells); w: unused
 };
-layout(std430, binding = 1) readonly buffer Windows { WindowData windows[]; };
+layout(std140, binding = 0) uniform Windows { WindowData windows[MAX_WINDOWS]; };
 layout(std430, binding = 2) readonly buffer SkyFactors { float sky_factor[]; };  // vertex-major, sr
 
 layout(location = 0) out vec3 v_world;
