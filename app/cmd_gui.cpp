@@ -14,7 +14,9 @@ void add_gui_command(CLI::App& app) {
   cmd->add_option("--site", o->site, "A bundled site id, or LAT,LON[,ELEVATION],ZONE, instead of the scene's site");
   cmd->add_option("--fidelity", o->fidelity, "draft, balanced or reference (default: the scene's)");
   cmd->add_option("--optics", o->optics, "paper or full")->capture_default_str();
-  cmd->add_option("--exposure", o->exposure, "EV, or auto (from the day's brightest instant)")->capture_default_str();
+  cmd->add_option("--exposure", o->exposure,
+                  "auto-fixed (or auto: one EV100 for the day, metered from the glass in view), adapt[:SECONDS] (eye "
+                  "adaptation, default 600 s of simulated time) or an EV100")->capture_default_str();
   cmd->add_option("--width", o->width, "Window width, screen coordinates")->capture_default_str();
   cmd->add_option("--height", o->height, "Window height, screen coordinates")->capture_default_str();
   cmd->add_option("--screenshot", o->screenshot, "Save the whole window as PNG after the last frame");

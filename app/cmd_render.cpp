@@ -1,5 +1,5 @@
 // `vitrail render`: one frame of the windows seen from inside, by the GPU shader (or the CPU reference
-// with --cpu), written as EXR (linear, physical units, AOVs, metadata) or PNG (exposed, labelled).
+// with --cpu), written as EXR (linear, physical units, AOVs, metadata) or PNG (tone-mapped, labelled).
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -9,6 +9,7 @@
 #include "app/image_io.h"
 #include "core/civil_time.h"
 #include "core/error.h"
+#include "core/exposure.h"
 #include "core/frame.h"
 #include "core/render_cpu.h"
 #include "core/scene.h"
@@ -38,11 +39,7 @@ void run(const RenderOptions& o) {
   if (!o.time) throw InputError("--time ISO8601 is required (a local time of the scene's zone unless it has an offset)");
   const std::string ext = std::filesystem::path(o.out).extension().string();
   if (ext != ".exr" && ext != ".png") throw InputError("--out '" + o.out + "': the file must end in .exr or .png");
-  std::optional<double> exposure_ev;
-  if (o.exposure != "auto") {
-    exposure_ev = parse_double(o.exposure);
-    if (!exposure_ev) throw InputError("--exposure '" + o.exposure + "': expected a number of EV or auto");
-  }
+  const ExposureSetting exposure = parse_exposure(o.exposure);
   const Scene scene = load_scene(o.scene.empty() ? default_scene_path() : std::filesystem::path(o.scene));
   const Zone zone = Zone::parse(scene.site.zone);
   const Instant t = parse_iso8601(*o.time, zone);
@@ -82,18 +79,22 @@ void run(const RenderOptions& o) {
                     {"vitrail:optics", std::string(to_string(fo.optics))},
                     {"vitrail:grid", pipeline.optics().grid().name()},
                     {"vitrail:renderer", renderer_name}};
+  // One frame: every automatic mode meters this frame's glass in view (a black frame is black at any
+  // EV100: 0). The EXR stays linear and only records the EV100 its PNG would have.
+  const std::optional<double> key = exposure.automatic() ? image_key(image) : std::nullopt;
+  const double ev100 = exposure.automatic() ? (key ? ev100_from_average_luminance(*key) : 0.0) : exposure.ev100;
+  image.metadata["vitrail:ev100"] = fixed(ev100, 4);
   if (ext == ".exr") {
     write_exr(o.out, image, o.half);
   } else {
-    const double ev = exposure_ev ? *exposure_ev : auto_exposure(image);
     std::string label;
     if (o.label)
       label = format_date(local_date(t, zone)) + " " + format_local_clock(t, zone, false) + " " + scene.site.zone +
               "\nsun azimuth " + fixed(sun.azimuth_deg, 1) + " deg, elevation " + fixed(sun.elevation_deg, 1) + " deg";
-    write_png(o.out, image, ev, label);
+    write_png(o.out, image, ev100, label);
   }
-  std::printf("%s: %dx%d, %s, sun azimuth %.2f elevation %.2f\n", o.out.c_str(), o.width, o.height, renderer_name.c_str(),
-              sun.azimuth_deg, sun.elevation_deg);
+  std::printf("%s: %dx%d, %s, sun azimuth %.2f elevation %.2f, EV100 %.2f\n", o.out.c_str(), o.width, o.height,
+              renderer_name.c_str(), sun.azimuth_deg, sun.elevation_deg, ev100);
 }
 
 }  // namespace
@@ -108,7 +109,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--height", o->height, "Height in pixels")->capture_default_str();
   cmd->add_option("--optics", o->optics, "paper or full")->capture_default_str();
   cmd->add_option("--samples", o->samples, "Spectral grid: rgb or 4..81 (default: the scene's fidelity)");
-  cmd->add_option("--exposure", o->exposure, "PNG exposure in EV, or auto")->capture_default_str();
+  cmd->add_option("--exposure", o->exposure,
+                  "PNG exposure: EV100, or auto (metered from this frame's glass in view; auto-fixed and adapt mean the same "
+                  "for one frame)")->capture_default_str();
   cmd->add_flag("--label", o->label, "Burn the date, local time, zone and sun position into the PNG");
   cmd->add_flag("--cpu", o->cpu, "Use the double-precision CPU reference renderer instead of the GPU");
   cmd->add_flag("--half", o->half, "EXR in half floats (default float)");

@@ -19,7 +19,9 @@ void add_timelapse_command(CLI::App& app) {
   cmd->add_option("--frames", o->frames, "Any of exr,png,mp4 (comma separated), or none")->capture_default_str();
   cmd->add_option("--width", o->width, "Frame width")->capture_default_str();
   cmd->add_option("--height", o->height, "Frame height")->capture_default_str();
-  cmd->add_option("--exposure", o->exposure, "PNG exposure in EV, or auto-fixed (once, from the brightest frame)")->capture_default_str();
+  cmd->add_option("--exposure", o->exposure,
+                  "auto-fixed (one EV100 for the run, metered from the glass in view over its frames), adapt[:SECONDS] "
+                  "(eye adaptation, default 600 s of simulated time) or an EV100")->capture_default_str();
   cmd->add_option("--optics", o->optics, "paper or full")->capture_default_str();
   cmd->add_option("--shard", o->shard, "Render every N-th instant starting at I: I/N (for batch arrays)");
   cmd->add_flag("--resume", o->resume, "Continue a run in --out: skip complete frames (refuses if the settings differ)");

@@ -37,10 +37,7 @@ Startup prepare(const GuiOptions& o) {
     s.fidelity = *o.fidelity;
   }
   s.optics = parse_optics_model(o.optics);
-  if (o.exposure != "auto") {
-    s.manual_ev = parse_double(o.exposure);
-    if (!s.manual_ev || !std::isfinite(*s.manual_ev)) throw InputError("--exposure '" + o.exposure + "': expected a number of EV or auto");
-  }
+  s.exposure = parse_exposure(o.exposure);
   const Zone zone = Zone::parse(s.site.zone);
   s.start = o.time ? parse_iso8601(*o.time, zone) : date::floor<Microseconds>(std::chrono::system_clock::now());
   return s;
@@ -53,7 +50,7 @@ GuiApp::GuiApp(const GuiOptions& o, Startup s)
       site_label_(std::move(s.site_label)),
       fidelity_(std::move(s.fidelity)),
       optics_(s.optics),
-      manual_ev_(s.manual_ev),
+      exposure_(s.exposure),
       camera_(base_.camera),
       context_(gpu::GlContext::window(o.width, o.height, "vitrail", true)),
       script_(std::move(s.script)) {
@@ -90,6 +87,7 @@ void GuiApp::rebuild_pipeline() {
   const bool had = pipeline_ != nullptr;
   const RenderFeatures old = had ? pipeline_->features() : RenderFeatures{};
   pipeline_.reset();
+  meter_.reset();  // it meters with the pipeline's features
   pipeline_ = std::make_unique<FramePipeline>(scene_, fo);
   const RenderFeatures& f = pipeline_->features();
   const bool same = had && f.sky == old.sky && f.cames == old.cames && f.lobe == old.lobe &&
@@ -116,10 +114,10 @@ void GuiApp::start_day_work() {
   }
   track_date_ = date;
   day_.reset();
-  if (!manual_ev_) auto_ev_.reset();
+  if (exposure_.mode == ExposureSetting::Mode::auto_fixed) auto_ev_.reset();
   FrameOptions fo;
   fo.optics = optics_;
-  series_worker_.start(scene_, fo, date, kSeriesStep);
+  series_worker_.start(scene_, fo, date, kSeriesStep, camera_, viewport_.width, viewport_.height);
   day_dirty_ = false;
 }
 
@@ -128,12 +126,9 @@ void GuiApp::refresh_frame() {
   if (day_dirty_ || track_date_ != timeline_->date()) start_day_work();
   if (auto s = series_worker_.take()) {
     day_ = s;
-    if (!manual_ev_) {
-      // One exposure for the day, from its brightest instant (as `vitrail timelapse`'s auto-fixed).
-      const Instant t = day_->day.begin + Microseconds{std::llround(day_->hours[day_->brightest] * 3.6e9)};
-      auto_ev_ = auto_exposure(frame_image(renderer_->render(pipeline_->at(t).lighting)));
-      draw_dirty_ = true;
-    }
+    // One exposure for the day, from the glass in view over its instants (`vitrail timelapse`'s
+    // auto-fixed), metered for the camera and viewport the day's work started with.
+    if (exposure_.mode == ExposureSetting::Mode::auto_fixed) auto_ev_ = fixed_ev100(day_->key_cd_m2).value_or(0.0);
   }
   if (!frame_ || frame_time_ != timeline_->now()) {
     frame_time_ = timeline_->now();
@@ -141,13 +136,46 @@ void GuiApp::refresh_frame() {
     series_now_.reset();
     draw_dirty_ = true;
     relit_this_frame_ = true;
+    if (exposure_.mode == ExposureSetting::Mode::adapt) adapt_exposure();
   }
   if (!series_now_ && (hovered_ >= 0 || pinned_ >= 0)) series_now_ = series_frame(*pipeline_, *frame_);
-  if (!manual_ev_ && !auto_ev_) {
-    // Until the day's series arrives: this frame's own exposure.
-    auto_ev_ = auto_exposure(frame_image(renderer_->render(frame_->lighting)));
-    draw_dirty_ = true;
+  if (exposure_.mode == ExposureSetting::Mode::auto_fixed && !auto_ev_) {
+    // Until the day's series arrives: this frame's own key (a dark frame is black at any EV100).
+    const auto key = meter().key(frame_->lighting);
+    auto_ev_ = key ? ev100_from_average_luminance(*key) : 0.0;
   }
+  if (exposure_.mode == ExposureSetting::Mode::adapt && !adapt_time_) adapt_exposure();  // just switched to adapt
+}
+
+void GuiApp::adapt_exposure() {
+  const auto key = meter().key(frame_->lighting);
+  // As adapted_ev100(): a frame without lit glass holds the exposure; the time between shown instants
+  // (forward or back, a drag or playback) is the simulated time the eye had.
+  if (key && auto_ev_ && adapt_time_) {
+    const double dt = std::abs(std::chrono::duration<double>(frame_time_ - *adapt_time_).count());
+    auto_ev_ = adapt_ev100(*auto_ev_, *key, dt, exposure_.adapt_seconds);
+  } else if (key) {
+    auto_ev_ = ev100_from_average_luminance(*key);
+  }
+  adapt_time_ = frame_time_;
+}
+
+void GuiApp::set_exposure(const ExposureSetting& exposure) {
+  exposure_ = exposure;
+  auto_ev_.reset();
+  adapt_time_.reset();
+  if (exposure_.mode == ExposureSetting::Mode::auto_fixed) day_dirty_ = true;  // meter the day from this view
+}
+
+const ExposureMeter& GuiApp::meter() {
+  const bool same = meter_ && meter_camera_.position == camera_.position && meter_camera_.look_at == camera_.look_at &&
+                    meter_camera_.fov_deg == camera_.fov_deg && meter_width_ == viewport_.width &&
+                    meter_height_ == viewport_.height;
+  if (!same) {
+    meter_ = std::make_unique<ExposureMeter>(scene_, camera_, pipeline_->features(), viewport_.width, viewport_.height);
+    meter_camera_ = camera_, meter_width_ = viewport_.width, meter_height_ = viewport_.height;
+  }
+  return *meter_;
 }
 
 void GuiApp::set_site(const SceneSite& site, const std::string& label) {
@@ -193,7 +221,7 @@ TimelapseOptions GuiApp::export_options(const std::string& dir) const {
       frames += name;
     }
   t.frames = frames.empty() ? "none" : frames;
-  t.exposure = manual_ev_ ? fixed(*manual_ev_, 3) : "auto-fixed";
+  t.exposure = exposure_.to_string();
   t.optics = std::string(to_string(optics_));
   t.site = scene_.site;
   t.camera = camera_;
@@ -214,7 +242,7 @@ void GuiApp::render_frame() {
   glViewport(0, 0, fb_width_, fb_height_);
   glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  display_->draw(renderer_->framebuffer(), viewport_, exposure_ev());
+  display_->draw(renderer_->framebuffer(), viewport_, ev100());
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
@@ -231,9 +259,9 @@ void GuiApp::capture(const std::string& path) {
     std::swap_ranges(rgb.begin() + static_cast<std::ptrdiff_t>(y * row), rgb.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
                      rgb.begin() + static_cast<std::ptrdiff_t>((fb_height_ - 1 - y) * row));
   write_png_rgb8(path, fb_width_, fb_height_, rgb);
-  std::printf("screenshot %s: %dx%d, viewport %d %d %d %d (x y width height from the top left), exposure %.6f EV, %s\n",
+  std::printf("screenshot %s: %dx%d, viewport %d %d %d %d (x y width height from the top left), EV100 %.6f, %s\n",
               path.c_str(), fb_width_, fb_height_, viewport_.x, fb_height_ - viewport_.y - viewport_.height, viewport_.width,
-              viewport_.height, exposure_ev(), format_iso8601(timeline_->now(), timeline_->zone()).c_str());
+              viewport_.height, ev100(), format_iso8601(timeline_->now(), timeline_->zone()).c_str());
   std::fflush(stdout);
 }
 

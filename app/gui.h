@@ -12,7 +12,7 @@ struct GuiOptions {
   std::optional<std::string> site;      ///< bundled id or LAT,LON[,ELEVATION],ZONE instead of the scene's
   std::optional<std::string> fidelity;  ///< draft | balanced | reference; default the scene's
   std::string optics = "full";
-  std::string exposure = "auto";        ///< EV, or auto (the day's brightest instant, as `vitrail timelapse`)
+  std::string exposure = "auto";        ///< auto-fixed (or auto: the day's glass in view) | adapt[:SECONDS] | EV100
   int width = 1280, height = 720;       ///< window size, screen coordinates
   std::optional<std::string> screenshot;  ///< PNG of the whole window after the last frame
   int quit_after_frames = 0;            ///< 0: run until the window is closed

@@ -50,7 +50,7 @@ struct Startup {
   SceneSite site;
   std::string site_label, fidelity;
   OpticsModel optics = OpticsModel::full;
-  std::optional<double> manual_ev;
+  ExposureSetting exposure;
   Instant start;
   std::vector<ScriptLine> script;
 };
@@ -68,6 +68,9 @@ private:
   void refresh_frame();
   void start_day_work();
   void set_site(const SceneSite& site, const std::string& label);
+  void set_exposure(const ExposureSetting& exposure);
+  void adapt_exposure();
+  const ExposureMeter& meter();
   void pin(int pane) { pinned_ = pane; }
   // per frame
   void run_script();
@@ -82,7 +85,7 @@ private:
   void render_frame();
   void capture(const std::string& path);
   void log_script(const ScriptLine& line, const std::string& extra = {});
-  double exposure_ev() const { return manual_ev_ ? *manual_ev_ : auto_ev_.value_or(0.0); }
+  double ev100() const { return exposure_.automatic() ? auto_ev_.value_or(0.0) : exposure_.ev100; }
   TimelapseOptions export_options(const std::string& dir) const;
   int pick(ImVec2 mouse) const;
   ImVec2 project_to_window(const glm::dvec3& world) const;
@@ -93,8 +96,13 @@ private:
   std::string site_label_;
   std::string fidelity_;  // "" = the scene's own
   OpticsModel optics_ = OpticsModel::full;
-  std::optional<double> manual_ev_;
-  std::optional<double> auto_ev_;
+  ExposureSetting exposure_;
+  std::optional<double> auto_ev_;        // the automatic modes' EV100 now
+  std::optional<Instant> adapt_time_;    // adapt: the instant auto_ev_ was adapted to
+  // The CPU meter of the automatic modes (core/exposure.h), for this camera and viewport size.
+  std::unique_ptr<ExposureMeter> meter_;
+  Camera meter_camera_;
+  int meter_width_ = 0, meter_height_ = 0;
   Camera camera_;
 
   gpu::GlContext context_;

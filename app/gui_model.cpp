@@ -180,7 +180,8 @@ double DaySeries::peak(std::size_t pane) const {
 }
 
 std::optional<DaySeries> compute_day_series(const FramePipeline& pipeline, CivilDate date, const Zone& zone,
-                                            Microseconds step, const std::atomic<bool>* cancel) {
+                                            Microseconds step, const std::atomic<bool>* cancel,
+                                            const ExposureMeter* meter) {
   DaySeries s;
   s.date = date;
   s.day = local_day(date, zone);
@@ -189,7 +190,9 @@ std::optional<DaySeries> compute_day_series(const FramePipeline& pipeline, Civil
   double brightest = -1;
   for (Instant t = s.day.begin; t < s.day.end; t += step) {
     if (cancel && cancel->load(std::memory_order_relaxed)) return std::nullopt;
-    const SeriesFrame f = series_frame(pipeline, pipeline.at(t));
+    const Frame frame = pipeline.at(t);
+    const SeriesFrame f = series_frame(pipeline, frame);
+    if (meter) s.key_cd_m2.push_back(meter->key(frame.lighting));
     double total = 0;
     for (std::size_t p = 0; p < panes; ++p) {
       s.luminance_cd_m2[p].push_back(f.panes[p].luminance_cd_m2);
@@ -342,11 +345,12 @@ Action parse_action(const LineParser& p) {
     }
   }
   if (verb == "exposure") {
-    p.arity(1, 1, "EV or auto");
-    if (p.words[1] == "auto") return action::Exposure{std::nullopt};
-    const double ev = p.number(1, "exposure");
-    if (!(ev >= -40 && ev <= 40)) p.fail("exposure " + p.words[1] + " EV is outside -40..40");
-    return action::Exposure{ev};
+    p.arity(1, 1, "EV100, auto-fixed or adapt[:SECONDS]");
+    try {
+      return action::Exposure{parse_exposure(p.words[1], "exposure")};
+    } catch (const InputError& e) {
+      p.fail(e.what());
+    }
   }
   if (verb == "orbit") {
     p.arity(2, 2, "YAW PITCH degrees");

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/civil_time.h"
+#include "core/exposure.h"
 #include "core/frame.h"
 #include "core/scene.h"
 #include "core/solar.h"
@@ -106,13 +107,17 @@ struct DaySeries {
   std::vector<SolarPosition> sun;          ///< one per instant
   std::vector<std::vector<double>> luminance_cd_m2;  ///< [pane][instant], head-on (core/series.h)
   std::size_t brightest = 0;               ///< instant with the largest summed luminance
+  /// One per instant: the key of the glass in view (core/exposure.h), when a meter was given.
+  std::vector<std::optional<double>> key_cd_m2;
   double peak(std::size_t pane) const;     ///< the pane's maximum over the day
 };
 
 /// The series at `step` over the day of `date` (both ends: begin and the last step before end).
-/// Returns nullopt when `cancel` turns true (checked between instants).
+/// Returns nullopt when `cancel` turns true (checked between instants). With a meter, each instant's key
+/// too (the day's auto-fixed exposure).
 std::optional<DaySeries> compute_day_series(const FramePipeline& pipeline, CivilDate date, const Zone& zone,
-                                            Microseconds step, const std::atomic<bool>* cancel = nullptr);
+                                            Microseconds step, const std::atomic<bool>* cancel = nullptr,
+                                            const ExposureMeter* meter = nullptr);
 
 // -------------------------------------------------------------------------------------------- script
 
@@ -132,7 +137,7 @@ struct Unpin {};                                             ///< unpin
 struct Site { std::string spec; };                           ///< site ID | site LAT,LON[,ELEV],ZONE
 struct FidelityPreset { std::string name; };                 ///< fidelity draft|balanced|reference
 struct Optics { OpticsModel model; };                        ///< optics paper|full
-struct Exposure { std::optional<double> ev; };               ///< exposure EV | exposure auto
+struct Exposure { ExposureSetting setting; };                ///< exposure EV100 | auto-fixed | adapt[:S]
 struct Orbit { double yaw_deg, pitch_deg; };                 ///< orbit YAW PITCH
 struct Zoom { double factor; };                              ///< zoom FACTOR
 struct ResetView {};                                         ///< reset-view

@@ -126,14 +126,24 @@ void GuiApp::draw_left_panel() {
     ImGui::SameLine();
     changed |= ImGui::RadioButton("full", &optics, 1);
     if (changed) optics_ = optics == 0 ? OpticsModel::paper : OpticsModel::full, pipeline_dirty_ = true;
-    bool automatic = !manual_ev_;
-    if (ImGui::Checkbox("auto exposure (the day's brightest)", &automatic)) {
-      if (automatic) manual_ev_.reset(), day_dirty_ = true;
-      else manual_ev_ = auto_ev_.value_or(0.0);
+    using Mode = ExposureSetting::Mode;
+    int mode = exposure_.mode == Mode::auto_fixed ? 0 : exposure_.mode == Mode::adapt ? 1 : 2;
+    ImGui::Text("exposure");
+    ImGui::SameLine();
+    bool picked = ImGui::RadioButton("the day", &mode, 0);
+    ImGui::SameLine();
+    picked |= ImGui::RadioButton("adapt", &mode, 1);
+    ImGui::SameLine();
+    picked |= ImGui::RadioButton("fixed", &mode, 2);
+    if (picked) {
+      ExposureSetting e;
+      e.mode = mode == 0 ? Mode::auto_fixed : mode == 1 ? Mode::adapt : Mode::fixed;
+      e.ev100 = ev100();  // fixed starts from what is shown
+      set_exposure(e);
     }
-    float ev = static_cast<float>(exposure_ev());
-    ImGui::BeginDisabled(automatic);
-    if (ImGui::SliderFloat("EV", &ev, -10.0f, 25.0f, "%.2f")) manual_ev_ = ev;
+    float ev = static_cast<float>(ev100());
+    ImGui::BeginDisabled(exposure_.automatic());
+    if (ImGui::SliderFloat("EV100", &ev, 0.0f, 22.0f, "%.2f")) exposure_.ev100 = ev;
     ImGui::EndDisabled();
   }
 

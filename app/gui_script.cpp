@@ -92,9 +92,7 @@ void GuiApp::run_script() {
             optics_ = act.model;
             pipeline_dirty_ = true;
           } else if constexpr (std::is_same_v<T, a::Exposure>) {
-            manual_ev_ = act.ev;
-            if (!act.ev) day_dirty_ = true;  // recompute the day's exposure
-            draw_dirty_ = true;
+            set_exposure(act.setting);
           } else if constexpr (std::is_same_v<T, a::Orbit>) {
             camera_ = orbit(camera_, act.yaw_deg, act.pitch_deg);
             renderer_->set_camera(camera_);

@@ -4,15 +4,17 @@
 
 namespace vitrail::app::gui {
 
-void SeriesWorker::start(const Scene& scene, const FrameOptions& options, CivilDate date, Microseconds step) {
+void SeriesWorker::start(const Scene& scene, const FrameOptions& options, CivilDate date, Microseconds step,
+                         const Camera& camera, int width, int height) {
   stop();
   cancel_ = false;
   busy_ = true;
   auto copy = std::make_shared<const Scene>(scene);
-  thread_ = std::thread([this, copy, options, date, step] {
+  thread_ = std::thread([this, copy, options, date, step, camera, width, height] {
     try {
       const FramePipeline pipeline(*copy, options);
-      auto s = compute_day_series(pipeline, date, Zone::parse(copy->site.zone), step, &cancel_);
+      const ExposureMeter meter(*copy, camera, pipeline.features(), width, height);
+      auto s = compute_day_series(pipeline, date, Zone::parse(copy->site.zone), step, &cancel_, &meter);
       if (s) {
         std::lock_guard lock(mutex_);
         result_ = std::make_shared<const DaySeries>(std::move(*s));

@@ -18,8 +18,10 @@ namespace vitrail::app::gui {
 class SeriesWorker {
 public:
   ~SeriesWorker() { stop(); }
-  /// Cancels and joins the previous job (it stops within one instant, a few ms), then starts one.
-  void start(const Scene& scene, const FrameOptions& options, CivilDate date, Microseconds step);
+  /// Cancels and joins the previous job (it stops within one instant, a few ms), then starts one. The
+  /// day's keys are metered for `camera` in an image of width × height (core/exposure.h).
+  void start(const Scene& scene, const FrameOptions& options, CivilDate date, Microseconds step, const Camera& camera,
+             int width, int height);
   void stop();
   bool busy() const { return busy_; }
   /// The finished series, once (nullptr until then and after).

@@ -37,6 +37,8 @@
 #pragma GCC diagnostic pop
 
 #include "core/error.h"
+#include "core/exposure.h"
+#include "core/tone_map.h"
 
 namespace vitrail::app {
 namespace {
@@ -313,41 +315,24 @@ FrameImage frame_image(const RenderedFrame& f) {
   return img;
 }
 
-double srgb_encode(double linear) {
-  return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+std::optional<double> image_key(const FrameImage& image) {
+  const std::size_t n = pixel_count(image);
+  require_size("luminance", image.luminance.size(), n);
+  require_size("pane", image.pane.size(), n);
+  return frame_key(image.luminance, image.pane);
 }
 
-unsigned char display_value(float linear, double exposure_ev) {
-  double v = static_cast<double>(linear) * std::exp2(exposure_ev);
-  if (!(v > 0.0)) return 0;  // negatives and NaN
-  v = std::min(v, 1.0);
-  return static_cast<unsigned char>(std::lround(255.0 * srgb_encode(v)));
-}
-
-double auto_exposure(const FrameImage& image) {
+void write_png(const std::filesystem::path& path, const FrameImage& image, double ev100, const std::string& label) {
   const std::size_t n = pixel_count(image);
   require_size("rgb", image.rgb.size(), 3 * n);
-  std::vector<float> brightest;
-  brightest.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const float m = std::max({image.rgb[3 * i], image.rgb[3 * i + 1], image.rgb[3 * i + 2]});
-    if (m > 0.0f && std::isfinite(m)) brightest.push_back(m);
-  }
-  if (brightest.empty()) return 0.0;
-  // Nearest rank: the smallest value with at least 99 % of the values at or below it.
-  const auto rank = static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(brightest.size())));
-  const auto nth = brightest.begin() + static_cast<std::ptrdiff_t>(std::max<std::size_t>(rank, 1) - 1);
-  std::nth_element(brightest.begin(), nth, brightest.end());
-  return std::log2(0.9 / static_cast<double>(*nth));
-}
-
-void write_png(const std::filesystem::path& path, const FrameImage& image, double exposure_ev,
-               const std::string& label) {
-  const std::size_t n = pixel_count(image);
-  require_size("rgb", image.rgb.size(), 3 * n);
-  if (!std::isfinite(exposure_ev)) throw InputError("exposure " + std::to_string(exposure_ev) + " EV is not finite");
+  if (!std::isfinite(ev100)) throw InputError("exposure EV100 " + std::to_string(ev100) + " is not finite");
+  const double l_max = saturation_luminance(ev100);
   std::vector<unsigned char> pixels(3 * n);
-  for (std::size_t i = 0; i < 3 * n; ++i) pixels[i] = display_value(image.rgb[i], exposure_ev);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float* c = image.rgb.data() + 3 * i;
+    const auto px = display_rgb8({c[0], c[1], c[2]}, l_max);
+    std::copy(px.begin(), px.end(), pixels.begin() + static_cast<std::ptrdiff_t>(3 * i));
+  }
   burn_label(pixels, image.width, image.height, label);
   write_png_rgb8(path, image.width, image.height, pixels);
 }

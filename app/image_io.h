@@ -1,9 +1,10 @@
 #pragma once
-// Frame outputs: OpenEXR (linear, physical units, AOVs, metadata) and PNG (exposed, sRGB, label).
+// Frame outputs: OpenEXR (linear, physical units, AOVs, metadata) and PNG (tone-mapped sRGB, label).
 // Both are written to "<path>.tmp-<pid>" and renamed, so a reader never sees half a file and a failed
 // write leaves nothing under the final name. No physics here: pixels arrive ready (docs/gpu.md).
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -50,26 +51,16 @@ void write_exr(const std::filesystem::path& path, const FrameImage& image, bool 
 /// Throws InputError when the file cannot be read.
 FrameImage read_exr(const std::filesystem::path& path);
 
-/// IEC 61966-2-1 sRGB transfer function of a linear value in [0, 1].
-double srgb_encode(double linear);
+/// The key (cd/m²) of the image's pane pixels, core/exposure.h frame_key(); nullopt without lit glass.
+/// What `--exposure auto` meters for one frame.
+std::optional<double> image_key(const FrameImage& image);
 
-/// The 8-bit display value of one linear channel at exposure_ev:
-///   round(255 · srgb_encode(clamp(linear · 2^exposure_ev, 0, 1))); NaN and negatives give 0.
-/// So EV 0 shows RGB 1 (1 cd/m² of white) as full white and each +1 EV doubles the brightness.
-unsigned char display_value(float linear, double exposure_ev);
-
-/// The EV that maps the 99th percentile (nearest rank) of max(R, G, B) over the pixels with any light
-/// to 0.9 linear: the brightest channel, not the luminance, so saturated glass (a pure red pane's R is
-/// 4.7× its luminance) does not clip; the top 1 % (the sun's disk, specular glints) may. 0 for a black
-/// frame.
-double auto_exposure(const FrameImage& image);
-
-/// 8-bit RGB PNG of the rgb channels through display_value(·, exposure_ev), with `label` (may be
+/// 8-bit RGB PNG of the rgb channels through core/tone_map.h's display transform (display_rgb8) at
+/// `ev100` (saturation luminance 1.2 · 2^EV100 cd/m², core/exposure.h), with `label` (may be
 /// empty; '\n' breaks lines; "°" prints as "deg", other non-ASCII as '?') burnt in bottom left as
 /// white text on a dark box, scaled with the image height. Throws InputError when the file cannot be
-/// written, std::invalid_argument when rgb does not match the size.
-void write_png(const std::filesystem::path& path, const FrameImage& image, double exposure_ev,
-               const std::string& label);
+/// written or ev100 is not finite, std::invalid_argument when rgb does not match the size.
+void write_png(const std::filesystem::path& path, const FrameImage& image, double ev100, const std::string& label);
 
 /// 8-bit RGB pixels (rows top to bottom) as a PNG, by the same rule (the GUI's screenshots).
 void write_png_rgb8(const std::filesystem::path& path, int width, int height, const std::vector<unsigned char>& rgb);

@@ -20,6 +20,7 @@
 #include "app/image_io.h"
 #include "core/civil_time.h"
 #include "core/error.h"
+#include "core/exposure.h"
 #include "core/frame.h"
 #include "core/series.h"
 #include "core/text.h"
@@ -245,11 +246,7 @@ void run_single(const TimelapseOptions& o) {
   const auto t_start = Clock::now();
   const FrameKinds kinds = parse_frames(o.frames);
   const auto shard = parse_shard(o.shard);
-  std::optional<double> fixed_ev;
-  if (o.exposure != "auto-fixed") {
-    fixed_ev = parse_double(o.exposure);
-    if (!fixed_ev) throw InputError("--exposure '" + o.exposure + "': expected a number of EV or auto-fixed");
-  }
+  const ExposureSetting exposure = parse_exposure(o.exposure);
   if (o.width < 1 || o.height < 1 || o.width > 16384 || o.height > 16384) throw InputError("--width/--height must be 1..16384 pixels");
   if (o.jobs < 0 || o.jobs > 256) throw InputError("--jobs must be 0..256 (0: one per hardware thread)");
   const Microseconds step = parse_duration(o.step);
@@ -297,6 +294,9 @@ void run_single(const TimelapseOptions& o) {
   if (kinds.mp4 && shard) std::fprintf(stderr, "vitrail: note: timelapse.mp4 is made when the shards are merged\n");
   kinds_run.mp4 = kinds.mp4 && ffmpeg && !shard;
   const bool write_png = kinds.png || kinds_run.mp4;
+  // The automatic exposures meter every instant of the run, not only this shard's, so that shards and
+  // resumed runs pick the same EV100s (docs/rendering.md "Display").
+  const bool meter = (kinds.exr || write_png) && exposure.automatic();
 
   json settings;
   settings["scene"] = scene.file.string();
@@ -310,7 +310,7 @@ void run_single(const TimelapseOptions& o) {
   settings["frames"] = frames_string(kinds);
   settings["width"] = o.width;
   settings["height"] = o.height;
-  settings["exposure"] = o.exposure;
+  settings["exposure"] = exposure.to_string();
   settings["shard"] = shard ? json(std::to_string(shard->first) + "/" + std::to_string(shard->second)) : json(nullptr);
   if (o.site) {
     const Observer& ob = o.site->observer;
@@ -349,7 +349,7 @@ void run_single(const TimelapseOptions& o) {
   manifest["day"] = {{"state", to_string(ev.state)}, {"sunrise", iso(rise)}, {"transit", iso(transit)}, {"sunset", iso(set)}};
   write_text_file(manifest_path, manifest.dump(2) + "\n");  // a killed run leaves the settings for --resume
 
-  // Pass 1 (CPU): the series, panes.csv, the chart data and the brightest frame.
+  // Pass 1 (CPU): the series, panes.csv, the chart data and the exposure keys.
   const auto t_series = Clock::now();
   std::string csv = kCsvHeader;
   Chart chart;
@@ -364,21 +364,19 @@ void run_single(const TimelapseOptions& o) {
     chart.curves.push_back({p.id, p.glass, scene.windows[static_cast<std::size_t>(p.window)].name, {}});
   for (const Window& w : scene.windows) chart.windows.push_back({w.name, w.facing_azimuth_deg});
   json instants_json = json::array();
-  // The brightest instant of the whole day (not of this shard: every shard must pick one exposure).
-  std::size_t brightest = 0;
-  double brightest_value = -1;
+  std::optional<ExposureMeter> meter_of;
+  if (meter) meter_of.emplace(scene, scene.camera, pipeline.features(), o.width, o.height);
+  std::vector<std::optional<double>> keys(instants.size());
   std::vector<bool> is_mine(instants.size(), false);
   for (std::size_t i : mine) is_mine[i] = true;
   for (std::size_t i = 0; i < instants.size(); ++i) {
     report("series", i, instants.size());
-    const bool needed = is_mine[i] || (write_png && !fixed_ev);
-    if (!needed) continue;
+    if (!is_mine[i] && !meter) continue;
     const Instant t = instants[i];
-    const SeriesFrame f = series_frame(pipeline, pipeline.at(t));
-    double frame_total = 0;
-    for (const PaneSample& p : f.panes) frame_total += p.luminance_cd_m2;
-    if (frame_total > brightest_value) brightest_value = frame_total, brightest = i;
+    const Frame frame = pipeline.at(t);
+    if (meter) keys[i] = meter_of->key(frame.lighting);
     if (!is_mine[i]) continue;
+    const SeriesFrame f = series_frame(pipeline, frame);
     const std::string utc = format_iso8601(t, Zone::utc()), local = format_iso8601(t, zone);
     for (std::size_t p = 0; p < scene.panes.size(); ++p) {
       csv += pane_row(f, scene, p, utc, local);
@@ -398,9 +396,21 @@ void run_single(const TimelapseOptions& o) {
   if (!shard) write_charts(dir, chart);
   const double series_s = seconds_since(t_series);
 
+  // The EV100 of each instant (a frame without light, or a day without any, is black at any EV100: 0).
+  std::vector<double> ev100(instants.size(), exposure.ev100);
+  if (exposure.mode == ExposureSetting::Mode::auto_fixed) {
+    ev100.assign(instants.size(), fixed_ev100(keys).value_or(0.0));
+  } else if (exposure.mode == ExposureSetting::Mode::adapt) {
+    std::vector<double> seconds;
+    for (Instant t : instants) seconds.push_back(std::chrono::duration<double>(t - instants.front()).count());
+    const auto adapted = adapted_ev100(keys, seconds, exposure.adapt_seconds);
+    for (std::size_t i = 0; i < instants.size(); ++i) ev100[i] = adapted[i].value_or(0.0);
+  }
+  if (kinds.exr || write_png)
+    for (json& inst : instants_json) inst["ev100"] = ev100[inst["index"].get<std::size_t>()];
+
   // Pass 2 (GPU): the frames, rendered while earlier ones are encoded and written.
   const auto t_frames = Clock::now();
-  std::optional<double> exposure_ev = fixed_ev;
   std::string renderer_name;
   std::size_t rendered = 0, skipped = 0;
   if (kinds.exr || write_png) {
@@ -408,8 +418,6 @@ void run_single(const TimelapseOptions& o) {
     renderer_name = context.renderer_string();
     gpu::Renderer renderer(scene, pipeline.features(), o.width, o.height);
     const auto image_of = [&](const Frame& frame) { return frame_image(renderer.render(frame.lighting)); };
-    // One exposure for the whole day, so the brightness shift stays visible: from the brightest frame.
-    if (!exposure_ev && write_png) exposure_ev = auto_exposure(image_of(pipeline.at(instants[brightest])));
     const unsigned threads = o.jobs > 0 ? static_cast<unsigned>(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
     Writers writers(threads, threads + 1);
     Progress progress(mine.size(), "frames");
@@ -433,11 +441,12 @@ void run_single(const TimelapseOptions& o) {
                          {"vitrail:longitude", fixed(scene.site.observer.longitude_deg, 6)},
                          {"vitrail:sun_azimuth", fixed(frame.sun.azimuth_deg, 4)},
                          {"vitrail:sun_elevation", fixed(frame.sun.elevation_deg, 4)},
-                         {"vitrail:fidelity", scene.fidelity.to_string()}, {"vitrail:renderer", renderer_name}};
+                         {"vitrail:fidelity", scene.fidelity.to_string()}, {"vitrail:renderer", renderer_name},
+                         {"vitrail:ev100", fixed(ev100[i], 4)}};
       const std::string label = format_date(date) + " " + format_local_clock(t, zone, false) + " " + scene.site.zone +
                                 "\nsun azimuth " + fixed(frame.sun.azimuth_deg, 1) + " deg, elevation " +
                                 fixed(frame.sun.elevation_deg, 1) + " deg";
-      const double ev_png = exposure_ev.value_or(0.0);
+      const double ev_png = ev100[i];
       const bool want_exr = kinds.exr && !fs::exists(exr), want_png = write_png && !fs::exists(png);
       writers.push([image, exr, png, label, ev_png, want_exr, want_png] {
         if (want_exr) write_exr(exr, *image, /*half_float=*/true);
@@ -453,7 +462,8 @@ void run_single(const TimelapseOptions& o) {
   const double frames_s = seconds_since(t_frames);
 
   manifest["complete"] = true;
-  manifest["exposure_ev"] = exposure_ev ? json(*exposure_ev) : json(nullptr);
+  // One EV100 for the run unless it adapts (then each instant carries its own).
+  manifest["ev100"] = (kinds.exr || write_png) && exposure.mode != ExposureSetting::Mode::adapt ? json(ev100.front()) : json(nullptr);
   manifest["renderer"] = renderer_name.empty() ? json(nullptr) : json(renderer_name);
   manifest["instants"] = instants_json;
   manifest["timings"] = {{"series_s", series_s}, {"frames_s", frames_s}, {"total_s", seconds_since(t_start)},

@@ -22,7 +22,7 @@ struct TimelapseOptions {
   std::optional<std::string> fidelity;  ///< draft | balanced | reference; default the scene's
   std::string frames = "exr,png,mp4";   ///< any of exr, png, mp4, or none
   int width = 1280, height = 720;
-  std::string exposure = "auto-fixed";  ///< EV or auto-fixed
+  std::string exposure = "auto-fixed";  ///< auto-fixed | adapt[:SECONDS] | EV100 (core/exposure.h)
   std::string optics = "full";
   std::optional<std::string> shard;     ///< I/N
   bool resume = false;

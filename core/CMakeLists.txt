@@ -4,6 +4,7 @@ add_library(vitrail_core STATIC
   daylight.cpp
   deltat.cpp
   error.cpp
+  exposure.cpp
   fidelity.cpp
   frame.cpp
   glass.cpp
@@ -29,6 +30,7 @@ add_library(vitrail_core STATIC
   spa.cpp
   spectrum.cpp
   text.cpp
+  tone_map.cpp
   window_geometry.cpp
   windows.cpp
   civil_time.cpp

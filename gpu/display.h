@@ -1,7 +1,7 @@
 #pragma once
 // The display pass: a rendered frame (gpu/gl.h Framebuffer, RGBA32F radiance) drawn into a rectangle of
-// the window, exposed and sRGB-encoded as `vitrail render` writes its PNGs (app/image_io.h
-// display_value()), one texel per window pixel. What the GUI's viewport shows (docs/gui.md).
+// the window through core/tone_map.h's display transform at an EV100 (core/exposure.h), exactly as
+// `vitrail render` writes its PNGs, one texel per window pixel. What the GUI's viewport shows (docs/gui.md).
 #include "gpu/gl.h"
 
 namespace vitrail::gpu {
@@ -16,8 +16,8 @@ public:
   /// Needs a current GL 4.5 context.
   Display();
   /// Draws `frame` 1:1 into `target` of the framebuffer bound now (frame.width × frame.height pixels;
-  /// the rectangle is clipped to the frame), at exposure_ev. Leaves depth test, culling and blending off.
-  void draw(const Framebuffer& frame, const PixelRect& target, double exposure_ev) const;
+  /// the rectangle is clipped to the frame), exposed at ev100. Leaves depth test, culling and blending off.
+  void draw(const Framebuffer& frame, const PixelRect& target, double ev100) const;
 
 private:
   Program program_;

@@ -18,6 +18,8 @@ add_executable(test_core
   core/test_events.cpp
   core/test_render_cpu.cpp
   core/test_window_geometry.cpp
+  core/test_tone_map.cpp
+  core/test_exposure.cpp
   core/test_interior.cpp
 )
 target_link_libraries(test_core PRIVATE vitrail_core GTest::gtest_main vitrail_options)

@@ -1,28 +1,41 @@
 #version 450 core
-// Display pass, fragment stage: a rendered frame (RGBA32F radiance, gpu/gl.h Framebuffer) on screen,
-// exposed and sRGB-encoded exactly as app/image_io's display_value() writes a PNG:
-//   round(255 · srgb_encode(clamp(683 · rgb · 2^ev, 0, 1))), NaN and negatives 0,
-// so the GUI's viewport shows the pixels `vitrail render --out x.png --exposure ev` writes (the unorm8
-// conversion of the 8-bit window rounds to nearest, GL 4.5 §2.3.5.2). Texel (x, y) of the frame lands on
-// window pixel u_origin + (x, y): both count rows bottom-up, so no flip.
+// Display pass, fragment stage: a rendered frame (RGBA32F radiance, gpu/gl.h Framebuffer) on screen
+// through core/tone_map.h's display transform, line for line in float, so the GUI's viewport shows the
+// pixels `vitrail render --out x.png --exposure EV100` writes (within one 8-bit step: the unorm8
+// conversion of the 8-bit window rounds to nearest, GL 4.5 §2.3.5.2). Its constants are not copied here:
+// gpu/display.cpp inserts tone_map_shader_defines() (VITRAIL_TONE_WHITE, VITRAIL_LUMA) after #version.
+// Texel (x, y) of the frame lands on window pixel u_origin + (x, y): both count rows bottom-up, no flip.
 
 layout(binding = 0) uniform sampler2D u_frame;
 layout(location = 0) uniform ivec2 u_origin;  // the viewport's lower-left corner, window pixels
-layout(location = 1) uniform float u_scale;   // 683 lm/W · 2^ev
+layout(location = 1) uniform float u_scale;   // 683 lm/W / L_max: radiance → x of the curve
 
 layout(location = 0) out vec4 o_color;
 
 float srgb_encode(float v) {
+  v = clamp(v, 0.0, 1.0);
   return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
 }
 
-float display(float radiance) {
-  const float v = radiance * u_scale;
-  // NaN fails every comparison: !(v > 0) catches it with the negatives.
-  return !(v > 0.0) ? 0.0 : srgb_encode(min(v, 1.0));
+#ifdef VITRAIL_TONE_WHITE
+vec3 tone_map(vec3 c) {
+  // NaN fails every comparison, so it becomes 0, as −inf does; +inf becomes 1e30.
+  c = mix(vec3(0.0), clamp(c, vec3(-1e30), vec3(1e30)), greaterThan(c, vec3(-3.0e38)));
+  const float y = dot(VITRAIL_LUMA, c);
+  if (!(y > 0.0)) return vec3(0.0);
+  const float lo = min(c.r, min(c.g, c.b));
+  if (lo < 0.0) c = max(vec3(0.0), y + (y / (y - lo)) * (c - y));  // toward the grey of the same luminance
+  const float m = max(c.r, max(c.g, c.b));
+  const float w2 = VITRAIL_TONE_WHITE * VITRAIL_TONE_WHITE;
+  return c * (m >= VITRAIL_TONE_WHITE ? 1.0 / m : (1.0 + m / w2) / (1.0 + m));
 }
+#else
+// Only glslangValidator and the driver test compile the file on its own; drawn like this it is magenta.
+vec3 tone_map(vec3 c) { return vec3(1.0, 0.0, 1.0); }
+#endif
 
 void main() {
   const vec3 rgb = texelFetch(u_frame, ivec2(gl_FragCoord.xy) - u_origin, 0).rgb;
-  o_color = vec4(display(rgb.r), display(rgb.g), display(rgb.b), 1.0);
+  const vec3 d = tone_map(rgb * u_scale);
+  o_color = vec4(srgb_encode(d.r), srgb_encode(d.g), srgb_encode(d.b), 1.0);
 }

@@ -192,6 +192,19 @@ TEST(DaySeries, MatchesTheSeriesFramesAndFindsTheBrightestInstant) {
   EXPECT_EQ(s->brightest, best_i);
   EXPECT_GT(s->peak(0), 0.0);
   EXPECT_EQ(s->luminance_cd_m2[0][0], 0.0);  // midnight in Prague in June: dark
+  EXPECT_TRUE(s->key_cd_m2.empty());         // no meter, no keys
+}
+
+TEST(DaySeries, MetersTheGlassInViewAtEveryInstant) {
+  const Scene scene = load_scene(kScenes / "facings.toml");
+  const FramePipeline pipeline(scene);
+  const ExposureMeter meter(scene, scene.camera, pipeline.features(), 320, 180);
+  const auto s = compute_day_series(pipeline, {2026, 6, 21}, Zone::parse(scene.site.zone), hours{3}, nullptr, &meter);
+  ASSERT_TRUE(s.has_value());
+  ASSERT_EQ(s->key_cd_m2.size(), s->hours.size());
+  EXPECT_FALSE(s->key_cd_m2[0].has_value());  // midnight: no light
+  ASSERT_TRUE(s->key_cd_m2[4].has_value());   // noon
+  EXPECT_EQ(s->key_cd_m2[4], meter.key(pipeline.at(s->day.begin + hours{12}).lighting));
 }
 
 TEST(DaySeries, CancelStopsIt) {
@@ -224,8 +237,9 @@ site tromso
 site 48.8,2.3,35,Europe/Paris
 fidelity draft
 optics paper
-exposure -9.5
+exposure 9.5
 exposure auto
+exposure adapt:120
 orbit 30 -10
 zoom 0.5
 reset-view
@@ -237,7 +251,7 @@ wait-export
 quit
 )";
   std::vector<ScriptLine> lines = parse_script(text, "s.txt");
-  ASSERT_EQ(lines.size(), 32u);
+  ASSERT_EQ(lines.size(), 33u);
   const action::Key key = std::get<action::Key>(lines[9].action);
   EXPECT_EQ(key.key, GuiKey::right);
   EXPECT_TRUE(key.shift);
@@ -262,14 +276,17 @@ quit
   EXPECT_FALSE(std::get<action::Click>(lines[13].action).pane.has_value());
   EXPECT_EQ(std::get<action::Site>(lines[17].action).spec, "48.8,2.3,35,Europe/Paris");
   EXPECT_EQ(std::get<action::Optics>(lines[19].action).model, OpticsModel::paper);
-  EXPECT_EQ(std::get<action::Exposure>(lines[20].action).ev, std::optional(-9.5));
-  EXPECT_FALSE(std::get<action::Exposure>(lines[21].action).ev.has_value());
-  EXPECT_DOUBLE_EQ(std::get<action::Orbit>(lines[22].action).pitch_deg, -10.0);
-  EXPECT_EQ(std::get<action::Wait>(lines[25].action).frames, 3);
-  EXPECT_EQ(std::get<action::Screenshot>(lines[26].action).path, "out.png");
-  EXPECT_EQ(std::get<action::Export>(lines[27].action).step_min, std::optional(60));
-  EXPECT_FALSE(std::get<action::Export>(lines[28].action).step_min.has_value());
-  EXPECT_TRUE(std::holds_alternative<action::Quit>(lines[30].action));
+  const ExposureSetting fixed_ev = std::get<action::Exposure>(lines[20].action).setting;
+  EXPECT_EQ(fixed_ev.mode, ExposureSetting::Mode::fixed);
+  EXPECT_EQ(fixed_ev.ev100, 9.5);
+  EXPECT_EQ(std::get<action::Exposure>(lines[21].action).setting.mode, ExposureSetting::Mode::auto_fixed);
+  EXPECT_EQ(std::get<action::Exposure>(lines[22].action).setting.adapt_seconds, 120.0);
+  EXPECT_DOUBLE_EQ(std::get<action::Orbit>(lines[23].action).pitch_deg, -10.0);
+  EXPECT_EQ(std::get<action::Wait>(lines[26].action).frames, 3);
+  EXPECT_EQ(std::get<action::Screenshot>(lines[27].action).path, "out.png");
+  EXPECT_EQ(std::get<action::Export>(lines[28].action).step_min, std::optional(60));
+  EXPECT_FALSE(std::get<action::Export>(lines[29].action).step_min.has_value());
+  EXPECT_TRUE(std::holds_alternative<action::Quit>(lines[31].action));
 }
 
 TEST(Script, ErrorsNameTheFileLineAndWhy) {

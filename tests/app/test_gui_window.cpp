@@ -108,7 +108,7 @@ vitrail::testing::DecodedPng crop(const vitrail::testing::DecodedPng& png, const
 }
 
 TEST_F(GuiWindow, ViewportShowsWhatRenderWritesAndNoonDiffersFromSunset) {
-  const std::string common = " --exposure -10 --quit-after-frames 3 --width 1280 --height 720";
+  const std::string common = " --exposure 9.74 --quit-after-frames 3 --width 1280 --height 720";
   const Result noon = vitrail("gui --time 2026-06-21T12:00" + common + " --screenshot noon.png");
   expect_clean(noon);
   const Result sunset = vitrail("gui --time 2026-06-21T21:15" + common + " --screenshot sunset.png");
@@ -116,7 +116,7 @@ TEST_F(GuiWindow, ViewportShowsWhatRenderWritesAndNoonDiffersFromSunset) {
   const Viewport v = viewport_of(noon.out);
   ASSERT_GT(v.width, 100) << noon.out;
   ASSERT_GT(v.height, 100) << noon.out;
-  const Result render = vitrail("render --time 2026-06-21T12:00 --exposure -10 --out render.png --width " + std::to_string(v.width) +
+  const Result render = vitrail("render --time 2026-06-21T12:00 --exposure 9.74 --out render.png --width " + std::to_string(v.width) +
                              " --height " + std::to_string(v.height));
   ASSERT_EQ(render.rc, 0) << render.err;
 
@@ -166,7 +166,7 @@ TEST_F(GuiWindow, ScriptedScrubbingGivesTheExpectedSequenceOfTimes) {
         "fidelity draft\n"
         "optics paper\n"
         "quit\n");
-  const Result r = vitrail("gui --time 2026-06-21T12:00 --exposure -10 --script scrub.txt");
+  const Result r = vitrail("gui --time 2026-06-21T12:00 --exposure 9.74 --script scrub.txt");
   expect_clean(r);
   const std::vector<std::string> times = script_times(r.out);
   const std::vector<std::string> expected = {
@@ -214,7 +214,7 @@ TEST_F(GuiWindow, OrbitAndZoomMoveTheViewAndResetRestoresIt) {
         "reset-view\n"
         "screenshot c.png\n"
         "quit\n");
-  const Result r = vitrail("gui --time 2026-06-21T12:00 --exposure -10 --script view.txt");
+  const Result r = vitrail("gui --time 2026-06-21T12:00 --exposure 9.74 --script view.txt");
   expect_clean(r);
   const Viewport v = viewport_of(r.out);
   ASSERT_GT(v.width, 100) << r.out;
@@ -234,7 +234,7 @@ TEST_F(GuiWindow, ExportThisDayRunsInTheBackground) {
         "export day 120\n"
         "wait-export\n"
         "quit\n");
-  const Result r = vitrail("gui --time 2026-06-21T12:00 --exposure -10 --script export.txt");
+  const Result r = vitrail("gui --time 2026-06-21T12:00 --exposure 9.74 --script export.txt");
   expect_clean(r);
   EXPECT_NE(r.out.find("script: exported to day"), std::string::npos) << r.out;
   const std::string manifest = read_text(dir_ / "day" / "manifest.json");
@@ -261,14 +261,14 @@ TEST_F(GuiWindow, AnActionTheGuiRefusesNamesItsScriptLine) {
 
 TEST_F(GuiWindow, ClosingCancelsAnExportAndExportingAgainContinuesIt) {
   write("start.txt", "export day 60\nquit\n");
-  const Result first = vitrail("gui --time 2026-06-21T12:00 --exposure -10 --script start.txt");
+  const Result first = vitrail("gui --time 2026-06-21T12:00 --exposure 9.74 --script start.txt");
   expect_clean(first);
   EXPECT_NE(first.err.find("the export was cancelled"), std::string::npos) << first.err;
   const std::string stopped = read_text(dir_ / "day" / "manifest.json");
   EXPECT_NE(stopped.find("\"complete\": false"), std::string::npos) << stopped;
 
   write("again.txt", "export day 60\nwait-export\nquit\n");
-  const Result again = vitrail("gui --time 2026-06-21T12:00 --exposure -10 --script again.txt");
+  const Result again = vitrail("gui --time 2026-06-21T12:00 --exposure 9.74 --script again.txt");
   expect_clean(again);
   const std::string finished = read_text(dir_ / "day" / "manifest.json");
   EXPECT_NE(finished.find("\"complete\": true"), std::string::npos) << finished;

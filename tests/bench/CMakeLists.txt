@@ -11,3 +11,6 @@ add_executable(bench_presets bench_presets.cpp)
 target_link_libraries(bench_presets PRIVATE vitrail_core vitrail_options)
 add_executable(bench_gui bench_gui.cpp)
 target_link_libraries(bench_gui PRIVATE vitrail_gpu benchmark::benchmark vitrail_options)
+# The display transform's measurements (docs/accuracy.md "Display"); --frames renders on the GPU.
+add_executable(tone_report tone_report.cpp)
+target_link_libraries(tone_report PRIVATE vitrail_gpu vitrail_image_io vitrail_options)

@@ -4,8 +4,12 @@ file(MAKE_DIRECTORY ${RENDER_OUT})
 vitrail_cli_test(cli_render_exr ARGS render --time 2026-06-21T15:00:00 --width 64 --height 48 --out ${RENDER_OUT}/frame.exr
   STDOUT "frame\\.exr: 64x48, .*Mesa.*, sun azimuth 230\\.9")
 vitrail_cli_test(cli_render_png_label ARGS render ${PROJECT_SOURCE_DIR}/data/scenes/chartres.toml --time 2026-06-21T10:00:00+02:00
-  --width 80 --height 60 --out ${RENDER_OUT}/chartres.png --label --exposure -4 --optics paper --samples rgb
-  STDOUT "chartres\\.png: 80x60")
+  --width 80 --height 60 --out ${RENDER_OUT}/chartres.png --label --exposure 3.74 --optics paper --samples rgb
+  STDOUT "chartres\\.png: 80x60, .*, EV100 3\\.74")
+vitrail_cli_test(cli_render_auto_exposure ARGS render --time 2026-06-21T13:00:00 --width 64 --height 48 --out ${RENDER_OUT}/auto.png
+  STDOUT "auto\\.png: 64x48, .*, EV100 1[0-9]\\.[0-9][0-9]")
+vitrail_cli_test(cli_render_bad_exposure ARGS render --time 2026-06-21T15:00:00 --exposure adapt:0 RC 2
+  STDERR "--exposure 'adapt:0': adapt:SECONDS needs a positive number of seconds")
 vitrail_cli_test(cli_render_cpu ARGS render --time 2026-06-21T15:00:00 --width 64 --height 48 --cpu --out ${RENDER_OUT}/cpu.exr
   STDOUT "cpu\\.exr: 64x48, cpu \\(double precision reference\\)")
 vitrail_cli_test(cli_render_bad_extension ARGS render --time 2026-06-21T15:00:00 --out ${RENDER_OUT}/frame.tif RC 2
@@ -26,6 +30,8 @@ add_test(NAME cli_timelapse_end_to_end COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_F
 vitrail_cli_test(cli_timelapse_bad_frames ARGS timelapse --frames gif --out ${RENDER_OUT}/bad RC 2 STDERR "--frames 'gif'")
 vitrail_cli_test(cli_timelapse_bad_shard ARGS timelapse --shard 3/2 --out ${RENDER_OUT}/bad RC 2 STDERR "--shard '3/2'")
 vitrail_cli_test(cli_timelapse_bad_from ARGS timelapse --from 25:00 --out ${RENDER_OUT}/bad RC 2 STDERR "--from '25:00'")
+vitrail_cli_test(cli_timelapse_bad_exposure ARGS timelapse --exposure 15ev --out ${RENDER_OUT}/bad RC 2
+  STDERR "--exposure '15ev': expected auto-fixed, adapt\\[:SECONDS\\] or an EV100 number")
 # MP4 through ffmpeg, an optional tool: tested where it is installed.
 find_program(FFMPEG ffmpeg)
 if(FFMPEG)

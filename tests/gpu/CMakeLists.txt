@@ -6,6 +6,7 @@ add_executable(test_gpu
   test_image_io.cpp
   test_golden.cpp
   test_render.cpp
+  test_display.cpp
   test_interior_gpu.cpp
 )
 target_link_libraries(test_gpu PRIVATE vitrail_gpu vitrail_image_io vitrail_test_support OpenEXR::OpenEXR GTest::gtest_main

@@ -22,6 +22,8 @@
 
 #include "app/image_io.h"
 #include "core/error.h"
+#include "core/exposure.h"
+#include "core/tone_map.h"
 #include "tests/support/png_decode.h"
 
 namespace vitrail::app {
@@ -195,39 +197,37 @@ TEST_F(ImageIo, ExrFailuresLeaveNoFileBehind) {
   EXPECT_EQ(listing(), std::vector<std::string>{"taken.exr"});
 }
 
-// IEC 61966-2-1: linear 0.5 encodes to 1.055·0.5^(1/2.4) − 0.055 = 0.735357, 8-bit 187.5 → 188; the two
-// branches meet at 0.0031308 → 0.0404500 (the standard's rounded constants leave a 2.8e-8 step there).
-TEST(DisplayValue, SrgbEncodingAndExposureConvention) {
-  EXPECT_NEAR(srgb_encode(0.5), 0.735357, 1e-6);
-  EXPECT_NEAR(srgb_encode(0.0031308), 0.0404500, 1e-6);
-  EXPECT_NEAR(srgb_encode(0.0031308 * (1 + 1e-9)), srgb_encode(0.0031308), 3e-8);
-  EXPECT_DOUBLE_EQ(srgb_encode(1.0), 1.0);
-  EXPECT_EQ(display_value(0.5f, 0.0), 188);
-  EXPECT_EQ(display_value(0.25f, 1.0), 188);  // +1 EV doubles
-  EXPECT_EQ(display_value(2.0f, -2.0), 188);
-  EXPECT_EQ(display_value(1.0f, 0.0), 255);
-  EXPECT_EQ(display_value(1.0e9f, 0.0), 255);  // clamped
-  EXPECT_EQ(display_value(0.0f, 5.0), 0);
-  EXPECT_EQ(display_value(-1.0f, 0.0), 0);
-  EXPECT_EQ(display_value(std::numeric_limits<float>::quiet_NaN(), 0.0), 0);
-  EXPECT_EQ(display_value(0.001f, 0.0), 3);  // linear segment: 12.92 · 0.001 · 255 = 3.29
+// The PNG's pixels are core/tone_map.h's display_rgb8 at the EV100's saturation luminance (its curve is
+// tested in tests/core/test_tone_map.cpp): EV100 0 puts L_max at 1.2 cd/m², and each +1 EV100 halves the
+// brightness of the same luminance.
+TEST(PngExposure, Ev100SetsTheSaturationLuminanceOfTheDisplayTransform) {
+  const double l0 = saturation_luminance(0.0);
+  EXPECT_DOUBLE_EQ(l0, 1.2);
+  const auto grey = [](double y, double ev100) { return display_rgb8({y, y, y}, saturation_luminance(ev100))[0]; };
+  EXPECT_EQ(grey(1.2, 0.0), 188);    // x = 1: (1 + 1/256)/2 → sRGB 188
+  EXPECT_EQ(grey(2.4, 1.0), 188);    // +1 EV100 takes twice the luminance to the same pixel
+  EXPECT_EQ(grey(0.3, -2.0), 188);
+  EXPECT_EQ(grey(1.2 * 16, 0.0), 255);  // the curve's white, 4 stops above L_max
+  EXPECT_EQ(grey(1e9, 0.0), 255);
+  EXPECT_EQ(grey(0.0, 5.0), 0);
+  EXPECT_EQ(grey(-1.0, 0.0), 0);
+  EXPECT_EQ(grey(std::numeric_limits<double>::quiet_NaN(), 0.0), 0);
+  EXPECT_EQ(grey(0.0012, 0.0), 3);  // x = 1e-3, the linear segment: 12.92 · 0.999e-3 · 255 = 3.29
 }
 
-TEST(AutoExposure, NinetyNinthPercentileOfTheBrightestChannelGoesToPointNine) {
+TEST(ImageKey, IsTheLogAverageOfThePanePixelsWithLight) {
   FrameImage image;
-  image.width = 101;
+  image.width = 4;
   image.height = 1;
-  for (int i = 0; i < 99; ++i) image.rgb.insert(image.rgb.end(), {0.0f, 2.0f, 1.0f});
-  image.rgb.insert(image.rgb.end(), {1000.0f, 1000.0f, 1000.0f});  // the sun: the top 1 %
-  image.rgb.insert(image.rgb.end(), {0.0f, 0.0f, 0.0f});           // unlit: ignored
-  EXPECT_DOUBLE_EQ(auto_exposure(image), std::log2(0.9 / 2.0));
-  FrameImage red;
-  red.width = 1;
-  red.height = 1;
-  red.rgb = {10.0f, 0.0f, 0.0f};  // saturated: the red channel decides, not its luminance 2.126
-  EXPECT_DOUBLE_EQ(auto_exposure(red), std::log2(0.09));
-  red.rgb = {0.0f, 0.0f, 0.0f};
-  EXPECT_EQ(auto_exposure(red), 0.0);
+  image.rgb.assign(12, 0.0f);
+  image.luminance = {20.0f, 2000.0f, 1e6f, 0.0f};  // the third is the enclosure, the fourth unlit glass
+  image.pane = {0, 1, -1, 2};
+  ASSERT_TRUE(image_key(image).has_value());
+  EXPECT_NEAR(*image_key(image), 200.0, 1e-9);
+  image.luminance = {0.0f, 0.0f, 5.0f, 0.0f};
+  EXPECT_FALSE(image_key(image).has_value());
+  image.pane.pop_back();
+  EXPECT_THROW(image_key(image), std::invalid_argument);
 }
 
 using Decoded = vitrail::testing::DecodedPng;
@@ -238,26 +238,29 @@ Decoded decode_png(const fs::path& path) {
   return out;
 }
 
-TEST_F(ImageIo, PngAppliesExposureAndSrgbPerChannelTopRowFirst) {
+TEST_F(ImageIo, PngAppliesTheDisplayTransformPerPixelTopRowFirst) {
   FrameImage image;
   image.width = 3;
   image.height = 2;
-  image.rgb = {0.25f, 0.0f, 0.5f, 1.0f, 2.0f, 0.0005f, 0.0f, 0.0f, 0.0f,   // top row
-               0.125f, 0.125f, 0.125f, -1.0f, 0.0f, 0.0f, 0.5f, 0.5f, 0.5f};  // bottom row
+  image.rgb = {2.4f, 2.4f, 2.4f, 1.0f, 2.0f, 0.0005f, 0.0f, 0.0f, 0.0f,      // top row
+               0.6f, 0.6f, 0.6f, -1.0f, 0.0f, 0.0f, 38.4f, 38.4f, 38.4f};  // bottom row
   const fs::path path = dir_ / "frame.png";
-  write_png(path, image, 1.0, "");
+  write_png(path, image, 1.0, "");  // L_max = 2.4 cd/m²
   EXPECT_EQ(listing(), std::vector<std::string>{"frame.png"});
   const Decoded png = decode_png(path);
   ASSERT_EQ(png.width, 3);
   ASSERT_EQ(png.height, 2);
   for (std::size_t i = 0; i < image.rgb.size(); ++i) {
-    EXPECT_EQ(png.rgb[i], display_value(image.rgb[i], 1.0)) << i;
+    EXPECT_EQ(png.rgb[i], display_rgb8({image.rgb[i / 3 * 3], image.rgb[i / 3 * 3 + 1], image.rgb[i / 3 * 3 + 2]},
+                                      saturation_luminance(1.0))[i % 3])
+        << i;
   }
-  EXPECT_EQ(png.rgb[0], 188);  // 0.25 · 2 = 0.5
-  EXPECT_EQ(png.rgb[3], 255);
+  EXPECT_EQ(png.rgb[0], 188);   // L_max: x = 1
+  EXPECT_LT(png.rgb[5], png.rgb[3]);  // the colour's ratios stay: blue far below red and green
   EXPECT_EQ(png.rgb[6], 0);
-  EXPECT_EQ(png.rgb[9], 137);  // bottom row first: 0.125 · 2 = 0.25 → 0.537 → 137
-  EXPECT_EQ(png.rgb[15], 255);  // 0.5 · 2 = 1
+  EXPECT_EQ(png.rgb[9], 124);   // bottom row next: x = 0.25 → 0.2002 → sRGB 0.4848 → 124
+  EXPECT_EQ(png.rgb[12], 0);    // no light (negative luminance): black, not red
+  EXPECT_EQ(png.rgb[15], 255);  // x = 16, the curve's white
 }
 
 TEST_F(ImageIo, PngLabelIsWhiteTextOnADarkBoxBottomLeft) {
@@ -270,7 +273,7 @@ TEST_F(ImageIo, PngLabelIsWhiteTextOnADarkBoxBottomLeft) {
   const Decoded plain = decode_png(dir_ / "plain.png");
   const Decoded label = decode_png(dir_ / "label.png");
   ASSERT_EQ(plain.rgb.size(), label.rgb.size());
-  const unsigned char grey = display_value(0.2f, 0.0);
+  const unsigned char grey = display_rgb8({0.2f, 0.2f, 0.2f}, saturation_luminance(0.0))[0];
   int white = 0, dark = 0, changed_top_half = 0, changed_right = 0;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {

@@ -1,0 +1,109 @@
+// The display pass (gpu/display.h, gpu/shaders/display.frag) against the CPU display transform
+// (core/tone_map.h) that writes the PNGs: per channel within one 8-bit step over a test image of
+// saturated, out-of-gamut, dark, overexposed and non-finite colours.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "core/exposure.h"
+#include "core/glass.h"
+#include "core/spectrum.h"
+#include "core/tone_map.h"
+#include "gpu/context.h"
+#include "gpu/display.h"
+#include "tests/support/glass_colour.h"
+
+namespace vitrail::gpu {
+namespace {
+
+class DisplayPass : public ::testing::Test {
+protected:
+  static void SetUpTestSuite() { context_ = std::make_unique<GlContext>(GlContext::headless()); }
+  static void TearDownTestSuite() { context_.reset(); }
+  void SetUp() override { context_->make_current(); }
+  static inline std::unique_ptr<GlContext> context_;
+};
+
+// Photometric colours (cd/m² scale) for an exposure with L_max = l_max.
+std::vector<Rgb> test_colours(double l_max) {
+  std::vector<Rgb> out;
+  // D65 through every bundled glass, 1e-3 .. 1e3 × L_max in luminance.
+  for (const Glass& g : bundled_glasses()) {
+    const Xyz c = testing::d65_through(g, WavelengthGrid::sampled(32));
+    const Rgb rgb = xyz_to_linear_srgb(c);
+    for (int i = -24; i <= 24; ++i) {
+      const double k = std::pow(10.0, i / 8.0) * l_max / c.y;
+      out.push_back({rgb.r * k, rgb.g * k, rgb.b * k});
+    }
+  }
+  // Random colours, negative channels included, 1e-5 .. 1e4 × L_max.
+  std::mt19937 random(12);
+  std::uniform_real_distribution<double> channel(-0.3, 1.0), decade(-5.0, 4.0);
+  for (int i = 0; i < 4000; ++i) {
+    const double k = std::pow(10.0, decade(random)) * l_max;
+    out.push_back({channel(random) * k, channel(random) * k, channel(random) * k});
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  for (const Rgb& c : {Rgb{0, 0, 0}, Rgb{nan, 0.5, 0.5}, Rgb{inf, 0, 0}, Rgb{-inf, 0.5, 0.5}, Rgb{-1, -1, -1},
+                       Rgb{l_max, l_max, l_max}, Rgb{16 * l_max, 16 * l_max, 16 * l_max}})
+    out.push_back(c);
+  return out;
+}
+
+TEST_F(DisplayPass, ShowsWhatThePngWriterWritesWithinOneStep) {
+  const double ev100 = 11.3;
+  const double l_max = saturation_luminance(ev100);
+  const std::vector<Rgb> colours = test_colours(l_max);
+  const int w = 128, h = static_cast<int>((colours.size() + w - 1) / w);
+  // The frame holds radiance (W m⁻² sr⁻¹), as the renderer's does: photometric / 683.
+  std::vector<float> texels(4 * static_cast<std::size_t>(w * h), 0.0f);
+  for (std::size_t i = 0; i < colours.size(); ++i) {
+    texels[4 * i] = static_cast<float>(colours[i].r / kMaxLuminousEfficacy);
+    texels[4 * i + 1] = static_cast<float>(colours[i].g / kMaxLuminousEfficacy);
+    texels[4 * i + 2] = static_cast<float>(colours[i].b / kMaxLuminousEfficacy);
+  }
+  const Framebuffer frame(w, h);
+  glTextureSubImage2D(frame.color_texture(), 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, texels.data());
+
+  // An 8-bit target, as a window's default framebuffer.
+  GLuint texture = 0, fbo = 0;
+  glCreateTextures(GL_TEXTURE_2D, 1, &texture);
+  glTextureStorage2D(texture, 1, GL_RGBA8, w, h);
+  glCreateFramebuffers(1, &fbo);
+  glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, texture, 0);
+  ASSERT_EQ(glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER), static_cast<GLenum>(GL_FRAMEBUFFER_COMPLETE));
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  const Display display;
+  display.draw(frame, {0, 0, w, h}, ev100);
+  std::vector<std::uint8_t> shown(4 * static_cast<std::size_t>(w * h));
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, shown.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &fbo);
+  glDeleteTextures(1, &texture);
+  check_gl("display test");
+
+  std::size_t off_by_one = 0, lit = 0;
+  for (std::size_t i = 0; i < colours.size(); ++i) {
+    // The PNG path: app/image_io's frame_image multiplies the radiance by 683 in float.
+    const Rgb photometric{683.0f * texels[4 * i], 683.0f * texels[4 * i + 1], 683.0f * texels[4 * i + 2]};
+    const auto cpu = display_rgb8(photometric, l_max);
+    for (int c = 0; c < 3; ++c) {
+      const int d = std::abs(int(shown[4 * i + c]) - int(cpu[c]));
+      EXPECT_LE(d, 1) << "colour " << i << " (" << colours[i].r << ", " << colours[i].g << ", " << colours[i].b << ") channel " << c;
+      off_by_one += d == 1;
+      lit += cpu[c] > 0;
+    }
+  }
+  std::printf("[ display  ] %zu colours, %zu lit channels, %zu off by one\n", colours.size(), lit, off_by_one);
+  EXPECT_GT(lit, colours.size());        // the image is mostly lit …
+  EXPECT_LT(off_by_one, colours.size() / 20);  // … and float and double round alike almost everywhere
+}
+
+}  // namespace
+}  // namespace vitrail::gpu
