@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/exposure.h"
 #include "core/frame.h"
+#include "core/haze.h"
 #include "core/render_cpu.h"
 #include "core/scene.h"
 #include "core/text.h"
@@ -33,6 +34,7 @@ struct RenderOptions {
   bool label = false;
   bool cpu = false;
   bool half = false;
+  std::string view, haze = "0";
 };
 
 void run(const RenderOptions& o) {
@@ -40,7 +42,10 @@ void run(const RenderOptions& o) {
   const std::string ext = std::filesystem::path(o.out).extension().string();
   if (ext != ".exr" && ext != ".png") throw InputError("--out '" + o.out + "': the file must end in .exr or .png");
   const ExposureSetting exposure = parse_exposure(o.exposure);
-  const Scene scene = load_scene(o.scene.empty() ? default_scene_path() : std::filesystem::path(o.scene));
+  Scene scene = load_scene(o.scene.empty() ? default_scene_path() : std::filesystem::path(o.scene));
+  scene.camera = view_camera(scene, o.view);
+  gpu::InteriorOptions interior;
+  interior.haze = parse_haze(o.haze);
   const Zone zone = Zone::parse(scene.site.zone);
   const Instant t = parse_iso8601(*o.time, zone);
   FrameOptions fo;
@@ -60,7 +65,7 @@ void run(const RenderOptions& o) {
     rendered = render_cpu(scene, camera_for(scene, geometry, o.width, o.height), frame.lighting, pipeline.features());
   } else {
     const gpu::GlContext context = gpu::GlContext::headless();
-    gpu::Renderer renderer(scene, pipeline.features(), o.width, o.height);
+    gpu::Renderer renderer(scene, pipeline.features(), o.width, o.height, interior);
     rendered = renderer.render(frame.lighting);
     renderer_name = context.renderer_string();
   }
@@ -115,6 +120,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--label", o->label, "Burn the date, local time, zone and sun position into the PNG");
   cmd->add_flag("--cpu", o->cpu, "Use the double-precision CPU reference renderer instead of the GPU");
   cmd->add_flag("--half", o->half, "EXR in half floats (default float)");
+  cmd->add_option("--view", o->view, "A named view of the scene: default, the scene's [[view]]s (windows, floor), plan");
+  cmd->add_option("--haze", o->haze, "Light shafts: SCATTERING[,G[,ABSORPTION]] per metre, e.g. 0.02 (0 = off)")
+      ->capture_default_str();
   cmd->callback([o] { run(*o); });
 }
 

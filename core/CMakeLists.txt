@@ -8,6 +8,7 @@ add_library(vitrail_core STATIC
   fidelity.cpp
   frame.cpp
   glass.cpp
+  haze.cpp
   illuminance.cpp
   interior_geometry.cpp
   interior_light.cpp

@@ -289,6 +289,41 @@ std::vector<float> Framebuffer::read_float() const {
   return read_texture<float>(sunlit_.get(), width_, height_, 1, GL_RED, GL_FLOAT, "Framebuffer::read_float");
 }
 
+ColorTarget::ColorTarget(int width, int height) : width_(width), height_(height) {
+  const GLuint color = make_texture(GL_RGBA16F, width, height);
+  color_ = GlName<detail::delete_texture>(color);
+  glTextureParameteri(color, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(color, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(color, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(color, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  depth_ = GlName<detail::delete_texture>(make_texture(GL_DEPTH_COMPONENT32F, width, height));
+  GLuint fbo = 0;
+  glCreateFramebuffers(1, &fbo);
+  fbo_ = GlName<detail::delete_framebuffer>(fbo);
+  glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, color, 0);
+  glNamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, depth_.get(), 0);
+  check_gl("ColorTarget");
+  if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw GlError("ColorTarget incomplete");
+}
+
+ColorTarget::ColorTarget(GLuint color, int width, int height) : width_(width), height_(height), borrowed_(color) {
+  GLuint fbo = 0;
+  glCreateFramebuffers(1, &fbo);
+  fbo_ = GlName<detail::delete_framebuffer>(fbo);
+  glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, color, 0);
+  check_gl("ColorTarget (borrowed)");
+  if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw GlError("ColorTarget incomplete");
+}
+
+void ColorTarget::begin(bool clear) const {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
+  glViewport(0, 0, width_, height_);
+  if (!clear) return;
+  const GLfloat zero[4] = {0, 0, 0, 0}, one = 1.0f;
+  glClearNamedFramebufferfv(fbo_.get(), GL_COLOR, 0, zero);
+  if (depth_.get() != 0) glClearNamedFramebufferfv(fbo_.get(), GL_DEPTH, 0, &one);
+}
+
 DepthMap::DepthMap(int size) : size_(size) {
   GLint max_texture = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture);

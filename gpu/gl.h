@@ -169,6 +169,7 @@ public:
 
   GLuint id() const { return fbo_.get(); }
   GLuint color_texture() const { return color_.get(); }
+  GLuint depth_texture() const { return depth_.get(); }
 
 private:
   int width_;
@@ -177,6 +178,26 @@ private:
   GlName<detail::delete_texture> pane_;
   GlName<detail::delete_texture> sunlit_;
   GlName<detail::delete_texture> depth_;
+  GlName<detail::delete_framebuffer> fbo_;
+};
+
+/// A colour render target of its own (RGBA16F, linear filtering) with a depth buffer: the light
+/// shafts' beam map; or, with `color` given, an extra framebuffer object drawing into that existing
+/// texture alone (the shaft pass blends into a frame's colour while it samples the frame's depth).
+class ColorTarget {
+public:
+  ColorTarget(int width, int height);
+  ColorTarget(GLuint color, int width, int height);
+  int width() const { return width_; }
+  int height() const { return height_; }
+  /// Binds it for drawing and sets the viewport; clears colour and depth when `clear`.
+  void begin(bool clear) const;
+  GLuint texture() const { return color_.get() != 0 ? color_.get() : borrowed_; }
+
+private:
+  int width_, height_;
+  GLuint borrowed_ = 0;
+  GlName<detail::delete_texture> color_, depth_;
   GlName<detail::delete_framebuffer> fbo_;
 };
 

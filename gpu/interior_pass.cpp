@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/occlusion.h"
+#include "core/polygon.h"
 
 #include "vitrail/shaders.h"
 
@@ -120,6 +121,34 @@ InteriorPass::InteriorPass(const Scene& scene, const InteriorOptions& options)
   upload(pane_ranges_, ranges);
   upload(pane_vertices_, atlas_.vertices);
   upload(atlas_cells_, atlas_.cells);
+  options_.haze.validate();
+  if (options_.haze.on()) {
+    if (options.haze_steps < 1 || options.haze_steps > 256) throw InputError("haze steps must be 1..256");
+    beammap_ = std::make_unique<Program>(Program::embedded({"beammap.vert", "beammap.frag"}));
+    haze_ = std::make_unique<Program>(Program::embedded({"haze.vert", "haze.frag"}));
+    // Every pane as world triangles with its window's normal and its index (beammap.vert).
+    struct PaneVertex {
+      float position[3], normal[3];
+      std::int32_t pane;
+    };
+    std::vector<PaneVertex> v;
+    for (std::size_t k = 0; k < scene.panes.size(); ++k) {
+      const Pane& pane = scene.panes[k];
+      const InteriorWindow& w = windows_[static_cast<std::size_t>(pane.window)];
+      for (std::uint32_t i : triangulate(pane.polygon)) {
+        const glm::dvec3 p = w.to_world(pane.polygon[i]);
+        v.push_back({{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)},
+                     {static_cast<float>(w.n.x), static_cast<float>(w.n.y), static_cast<float>(w.n.z)},
+                     static_cast<std::int32_t>(k)});
+      }
+    }
+    pane_vertex_count_ = v.size();
+    upload(pane_vertices_world_, v);
+    pane_vao_.attribute(0, pane_vertices_world_, 3, GL_FLOAT, sizeof(PaneVertex), offsetof(PaneVertex, position));
+    pane_vao_.attribute(1, pane_vertices_world_, 3, GL_FLOAT, sizeof(PaneVertex), offsetof(PaneVertex, normal));
+    pane_vao_.attribute_int(2, pane_vertices_world_, 1, GL_INT, sizeof(PaneVertex), offsetof(PaneVertex, pane));
+    beam_map_ = std::make_unique<ColorTarget>(options.beam_map_size, options.beam_map_size);
+  }
   check_gl("InteriorPass");
 }
 
@@ -136,11 +165,64 @@ void InteriorPass::prepare(const InteriorLighting& light) {
                        static_cast<float>(light.interreflected.z));
   sun_up_ = light.sun_up;
   if (!sun_up_) return;
-  if (light.sun == sun_ && !sun_dirs_.empty()) return;
-  sun_ = light.sun;
-  sun_dirs_.clear();
-  for (const glm::dvec3& d : sun_disk_directions(sun_, options_.sun_samples)) sun_dirs_.emplace_back(d);
-  draw_sun_maps();
+  if (light.sun != sun_ || sun_dirs_.empty()) {
+    sun_ = light.sun;
+    sun_dirs_.clear();
+    for (const glm::dvec3& d : sun_disk_directions(sun_, options_.sun_samples)) sun_dirs_.emplace_back(d);
+    draw_sun_maps();
+  }
+  if (options_.haze.on()) draw_beam_map();  // the beams change with the hour even for the same sun
+}
+
+void InteriorPass::draw_beam_map() {
+  beam_map_->begin(true);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  beammap_->use();
+  glUniformMatrix4fv(0, 1, GL_FALSE, glm::value_ptr(sun_clip_));
+  glUniform3f(1, static_cast<float>(sun_.x), static_cast<float>(sun_.y), static_cast<float>(sun_.z));
+  glUniformMatrix4fv(2, 1, GL_FALSE, glm::value_ptr(sun_lookup_));
+  glUniform1f(3, static_cast<float>(texel_m_));
+  glUniform1f(4, static_cast<float>(depth_m_));
+  glBindTextureUnit(1, building_map_.texture());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, beams_.id());
+  pane_vao_.bind();
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(pane_vertex_count_));
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void InteriorPass::draw_haze(const Framebuffer& frame, const glm::dmat4& view_projection, glm::dvec3 camera) {
+  if (!options_.haze.on() || !sun_up_) return;
+  if (!haze_target_ || haze_target_->texture() != frame.color_texture() || haze_target_->width() != frame.width() ||
+      haze_target_->height() != frame.height())
+    haze_target_ = std::make_unique<ColorTarget>(frame.color_texture(), frame.width(), frame.height());
+  haze_target_->begin(false);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_SRC1_COLOR);  // frame · e^{−σ_t D} + in-scattered light
+  haze_->use();
+  const glm::mat4 inverse(glm::inverse(view_projection));
+  glUniformMatrix4fv(0, 1, GL_FALSE, glm::value_ptr(inverse));
+  glUniform3f(1, static_cast<float>(camera.x), static_cast<float>(camera.y), static_cast<float>(camera.z));
+  glUniform3f(2, static_cast<float>(sun_.x), static_cast<float>(sun_.y), static_cast<float>(sun_.z));
+  glUniformMatrix4fv(3, 1, GL_FALSE, glm::value_ptr(sun_lookup_));
+  glUniform1f(4, static_cast<float>(texel_m_));
+  glUniform1f(5, static_cast<float>(depth_m_));
+  const Haze& h = options_.haze;
+  glUniform3f(6, static_cast<float>(h.scattering_per_m), static_cast<float>(h.extinction_per_m()), static_cast<float>(h.g));
+  glUniform1i(7, options_.haze_steps);
+  glUniform2f(8, static_cast<float>(frame.width()), static_cast<float>(frame.height()));
+  glBindTextureUnit(0, interior_map_.texture());
+  glBindTextureUnit(2, frame.depth_texture());
+  glBindTextureUnit(3, beam_map_->texture());
+  empty_vao_.bind();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDisable(GL_BLEND);
+  glEnable(GL_DEPTH_TEST);
 }
 
 void InteriorPass::draw_sun_maps() {

@@ -7,6 +7,9 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include <memory>
+
+#include "core/haze.h"
 #include "core/interior_geometry.h"
 #include "core/pane_lighting.h"
 #include "core/scene.h"
@@ -21,6 +24,9 @@ struct InteriorOptions {
   int pcf_taps = 4;             ///< interior shadow taps (1, 4 or 8), each a 2×2 bilinear comparison
   double atlas_cell_m = 0.02;   ///< pane atlas cell
   double max_edge_m = 2.0;       ///< tessellation of the mesh (the sky term is carried per vertex)
+  Haze haze;                    ///< light shafts; off (σ_s = 0): no beam map, no shaft pass
+  int haze_steps = 24;          ///< ray-march steps per pixel (1..256)
+  int beam_map_size = 1024;     ///< texels per side of the shafts' beam map
 };
 
 class InteriorPass {
@@ -36,9 +42,13 @@ public:
   void prepare(const InteriorLighting& light);
   /// Draws the interior into the bound framebuffer with the camera's clip transform.
   void draw(const glm::mat4& view_projection) const;
+  /// With haze on: the light shafts over the whole frame (after everything else is drawn), from the
+  /// frame's depth; `view_projection` and `camera` are the frame's.
+  void draw_haze(const Framebuffer& frame, const glm::dmat4& view_projection, glm::dvec3 camera);
 
 private:
   void draw_sun_maps();
+  void draw_beam_map();
 
   const Scene& scene_;
   InteriorOptions options_;
@@ -57,6 +67,12 @@ private:
   double texel_m_ = 0, depth_m_ = 1;
   glm::vec3 ambient_{0.0f};
   std::vector<glm::vec3> sun_dirs_;
+  // Light shafts (only with haze on).
+  std::unique_ptr<Program> beammap_, haze_;
+  Buffer pane_vertices_world_;
+  VertexArray pane_vao_, empty_vao_;
+  std::size_t pane_vertex_count_ = 0;
+  std::unique_ptr<ColorTarget> beam_map_, haze_target_;
 };
 
 }  // namespace vitrail::gpu

@@ -89,7 +89,10 @@ void Renderer::draw(const FrameLighting& lighting) {
               static_cast<float>(lighting.lprime.z));
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, shading_.id());
   draw_geometry();
-  if (interior_) interior_->draw(vp);
+  if (interior_) {
+    interior_->draw(vp);
+    interior_->draw_haze(framebuffer_, camera_.view_projection_d(), camera_.position);
+  }
 }
 
 void Renderer::draw_geometry() {

@@ -1,0 +1,64 @@
+#version 450 core
+// vitrail: light shafts (core/haze.h), per pixel along the view ray from the eye to the surface the
+// frame's depth holds, by a ray march of u_steps jittered steps:
+//   L_in = σ_s p(ω·L) Σ_i E(x_i) V(x_i) e^{−σ_t s_i} Δs,   E from the beam map, V from the interior
+//   sun map; the surface behind is dimmed by e^{−σ_t D} (dual-source blending: dst · T + L_in).
+layout(location = 0) uniform mat4 u_inverse_view_projection;
+layout(location = 1) uniform vec3 u_camera;
+layout(location = 2) uniform vec3 u_sun;
+layout(location = 3) uniform mat4 u_sun_matrix;
+layout(location = 4) uniform float u_texel_m;
+layout(location = 5) uniform float u_depth_m;
+layout(location = 6) uniform vec3 u_haze;  // σ_s, σ_t (1/m), g
+layout(location = 7) uniform int u_steps;
+layout(location = 8) uniform vec2 u_size;  // frame, pixels
+layout(binding = 0) uniform sampler2DShadow u_interior_depth;
+layout(binding = 2) uniform sampler2D u_frame_depth;
+layout(binding = 3) uniform sampler2D u_beam_map;
+
+layout(location = 0, index = 0) out vec4 o_inscatter;     // linear sRGB radiance; alpha: luminance cd/m2
+layout(location = 0, index = 1) out vec4 o_transmittance;  // e^{−σ_t D} for every channel
+
+const float PI = 3.14159265358979;
+const mat3 XYZ_TO_LINEAR_SRGB = mat3(3.2406, -0.9689, 0.0557,
+                                     -1.5372, 1.8758, -0.2040,
+                                     -0.4986, 0.0415, 1.0570);
+
+uint hash(uint x) {  // lowbias32, as core noise_hash()
+  x ^= x >> 16;
+  x *= 0x7feb352du;
+  x ^= x >> 15;
+  x *= 0x846ca68bu;
+  x ^= x >> 16;
+  return x;
+}
+
+void main() {
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  float depth = texelFetch(u_frame_depth, pixel, 0).r;
+  if (depth >= 1.0) {  // nothing drawn here
+    o_inscatter = vec4(0.0);
+    o_transmittance = vec4(1.0);
+    return;
+  }
+  vec4 w = u_inverse_view_projection * vec4(gl_FragCoord.xy / u_size * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
+  vec3 end = w.xyz / w.w;
+  vec3 ray = end - u_camera;
+  float distance = length(ray);
+  vec3 omega = ray / distance;
+  float sigma_s = u_haze.x, sigma_t = u_haze.y, g = u_haze.z;
+  float ds = distance / float(u_steps);
+  float jitter = float(hash(uint(pixel.x) * 1973u + uint(pixel.y) * 9277u) >> 8) / 16777216.0;
+  vec3 sum = vec3(0.0);
+  for (int i = 0; i < u_steps; ++i) {
+    float s = (float(i) + jitter) * ds;
+    vec4 c = u_sun_matrix * vec4(u_camera + s * omega, 1.0);
+    float lit = texture(u_interior_depth, vec3(c.xy, c.z - (u_texel_m + 0.01) / u_depth_m));
+    if (lit > 0.0) sum += texture(u_beam_map, c.xy).rgb * (lit * exp(-sigma_t * s));
+  }
+  float d = 1.0 + g * g - 2.0 * g * dot(omega, u_sun);
+  float phase = (1.0 - g * g) / (4.0 * PI * d * sqrt(d));
+  vec3 xyz = sigma_s * phase * ds * sum;
+  o_inscatter = vec4(XYZ_TO_LINEAR_SRGB * xyz, 683.0 * xyz.y);
+  o_transmittance = vec4(exp(-sigma_t * distance));
+}
