@@ -35,6 +35,7 @@ struct RenderOptions {
   bool cpu = false;
   bool half = false;
   std::string view, haze = "0";
+  bool no_interior = false;
 };
 
 void run(const RenderOptions& o) {
@@ -56,6 +57,7 @@ void run(const RenderOptions& o) {
   if (o.width < 1 || o.height < 1 || o.width > 16384 || o.height > 16384)
     throw InputError("--width/--height must be 1..16384 pixels");
 
+  if (o.no_interior) scene.interior.reset();  // the windows alone, as before interiors existed
   const FramePipeline pipeline(scene, fo);
   const Frame frame = pipeline.at(t);
   RenderedFrame rendered;
@@ -120,6 +122,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--label", o->label, "Burn the date, local time, zone and sun position into the PNG");
   cmd->add_flag("--cpu", o->cpu, "Use the double-precision CPU reference renderer instead of the GPU");
   cmd->add_flag("--half", o->half, "EXR in half floats (default float)");
+  cmd->add_flag("--no-interior", o->no_interior, "Draw the windows alone, without the scene's interior");
   cmd->add_option("--view", o->view, "A named view of the scene: default, the scene's [[view]]s (windows, floor), plan");
   cmd->add_option("--haze", o->haze, "Light shafts: SCATTERING[,G[,ABSORPTION]] per metre, e.g. 0.02 (0 = off)")
       ->capture_default_str();

@@ -194,11 +194,23 @@ void write_exr(const std::filesystem::path& path, const FrameImage& image, bool 
   for (const char* name : {"R", "G", "B", kLuminanceChannel}) header.channels().insert(name, Imf::Channel(colour_type));
   header.channels().insert("pane", Imf::Channel(Imf::UINT));
   header.channels().insert("sunlit", Imf::Channel(Imf::FLOAT));
+  std::vector<std::uint32_t> kind;
+  if (!image.surface.empty()) {
+    require_size("surface", image.surface.size(), n);
+    kind.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const int v = image.surface[i];
+      if (v < -4) throw std::invalid_argument("surface " + std::to_string(v) + " < -4");
+      kind[i] = v >= 0 ? 1u : v == -1 ? 0u : static_cast<std::uint32_t>(-v);  // -2 came, -3 stone, -4 floor
+    }
+    header.channels().insert("surface", Imf::Channel(Imf::UINT));
+  }
   Imf::addChromaticities(header, Imf::Chromaticities());  // default: Rec. 709 primaries, D65 white
   Imf::addWhiteLuminance(header, 1.0f);
   header.insert("vitrail:units", Imf::StringAttribute(
       "R,G,B linear sRGB (Rec.709/D65) scaled so 0.2126R+0.7152G+0.0722B = luminance in cd/m2; "
-      "luminance.Y luminance cd/m2; pane = pane id + 1 (0 = no pane); sunlit = sunlit fraction of the sun's disk 0..1"));
+      "luminance.Y luminance cd/m2; pane = pane id + 1 (0 = no pane); sunlit = sunlit fraction of the sun's disk 0..1 (on stone and floor: "
+      "the share of the sun reaching the point); surface = 0 nothing, 1 pane, 2 came, 3 stone, 4 floor"));
 
   std::vector<Imath::half> halves[4];
   long clamped = 0;
@@ -234,6 +246,9 @@ void write_exr(const std::filesystem::path& path, const FrameImage& image, bool 
                                   sizeof(std::uint32_t) * w));
   frame.insert("sunlit", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(image.sunlit.data())),
                                     sizeof(float), sizeof(float) * w));
+  if (!kind.empty())
+    frame.insert("surface", Imf::Slice(Imf::UINT, reinterpret_cast<char*>(kind.data()), sizeof(std::uint32_t),
+                                       sizeof(std::uint32_t) * w));
 
   const std::filesystem::path temp = temporary_name(path);
   try {
@@ -312,12 +327,17 @@ FrameImage frame_image(const RenderedFrame& f) {
   img.sunlit = f.sunlit;
   img.pane.resize(f.surface.size());
   for (std::size_t i = 0; i < f.surface.size(); ++i) img.pane[i] = f.surface[i] >= 0 ? f.surface[i] : -1;
+  img.surface.assign(f.surface.begin(), f.surface.end());
   return img;
 }
 
 std::optional<double> image_key(const FrameImage& image) {
   const std::size_t n = pixel_count(image);
   require_size("luminance", image.luminance.size(), n);
+  if (!image.surface.empty()) {
+    require_size("surface", image.surface.size(), n);
+    return frame_key(image.luminance, image.surface);
+  }
   require_size("pane", image.pane.size(), n);
   return frame_key(image.luminance, image.pane);
 }

@@ -25,6 +25,9 @@ struct FrameImage {
   std::vector<float> luminance;  ///< cd/m², one per pixel
   std::vector<float> sunlit;     ///< fraction of the sun's disk seen through the pane, [0, 1]
   std::vector<int> pane;         ///< pane id, -1 = no pane
+  /// What each pixel shows, as RenderedFrame::surface: a pane id ≥ 0, -1 nothing, -2 came, -3 stone,
+  /// -4 floor (the EXR's "surface" channel: 0 nothing, 1 pane, 2 came, 3 stone, 4 floor). May be empty.
+  std::vector<int> surface;
   /// Written as EXR string attributes under these names ("vitrail:utc" …, docs/gpu.md).
   std::map<std::string, std::string> metadata;
 };

@@ -1,5 +1,7 @@
 #include "core/exposure.h"
 
+#include "core/interior_geometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -59,14 +61,17 @@ std::optional<double> frame_key(std::span<const float> luminance, std::span<cons
   VITRAIL_CHECK_OP(luminance.size(), ==, surface.size());
   double sum = 0;
   std::size_t n = 0;
+  bool interior = false;
   for (std::size_t i = 0; i < luminance.size(); ++i) {
     const double y = luminance[i];
-    if (surface[i] < 0 || !(y > 0) || !std::isfinite(y)) continue;
+    const bool stone = surface[i] == kStoneSurface || surface[i] == kFloorSurface;
+    if (!(surface[i] >= 0 || stone) || !(y > 0) || !std::isfinite(y)) continue;
+    interior = interior || stone;
     sum += std::log(y);
     ++n;
   }
   if (n == 0) return std::nullopt;
-  return std::exp(sum / static_cast<double>(n));
+  return std::exp(sum / static_cast<double>(n)) * (interior ? std::exp2(kInteriorCompensationEv) : 1.0);
 }
 
 namespace {
@@ -84,7 +89,18 @@ ExposureMeter::ExposureMeter(const Scene& scene, const Camera& camera, const Ren
 
 std::optional<double> ExposureMeter::key(const FrameLighting& lighting) const {
   const RenderedFrame f = render_cpu(scene_, camera_, lighting, features_);
-  return frame_key(f.luminance, f.surface);
+  const std::optional<double> glass = frame_key(f.luminance, f.surface);
+  if (!lighting.interior) return glass;
+  // The CPU renderer draws no interior: every pixel that shows no pane shows stone, metered at the
+  // room's mean luminance (InteriorLighting::mean_luminance_cd_m2), in the log-average's proportion.
+  std::size_t panes = 0;
+  for (std::int32_t s : f.surface) panes += s >= 0 || s == kCameSurface;
+  const double share = static_cast<double>(panes) / static_cast<double>(std::max<std::size_t>(1, f.surface.size()));
+  const double room = lighting.interior->mean_luminance_cd_m2;
+  if (!(room > 0)) return glass;
+  const double compensation = std::exp2(kInteriorCompensationEv);
+  if (!glass) return room * compensation;
+  return std::exp(share * std::log(*glass) + (1 - share) * std::log(room)) * compensation;
 }
 
 std::optional<double> fixed_ev100(std::span<const std::optional<double>> keys) {

@@ -67,8 +67,15 @@ struct ExposureSetting {
 /// [-40, 40] and SECONDS a positive number.
 ExposureSetting parse_exposure(std::string_view text, std::string_view what = "--exposure");
 
-/// The key (cd/m²) of a frame's pixels: luminance and surface one per pixel, surface ≥ 0 a pane.
-/// nullopt when no pane pixel has light.
+/// A frame that shows the interior is a low-key scene: the meter places the room two stops below
+/// middle grey (the stone dim, the glass glowing, as a photographer exposes for the windows of a
+/// church), i.e. the key of the metered pixels is raised by 2^kInteriorCompensationEv.
+inline constexpr double kInteriorCompensationEv = 2.0;
+
+/// The key (cd/m²) of a frame's pixels: luminance and surface one per pixel; the pixels metered are
+/// the panes (surface ≥ 0) and the interior's stone and floor (window_geometry.h, interior_geometry.h).
+/// nullopt when none of them has light. With interior pixels among them, the key includes
+/// kInteriorCompensationEv.
 std::optional<double> frame_key(std::span<const float> luminance, std::span<const std::int32_t> surface);
 
 /// Meters frames of one view for the automatic modes: the CPU reference renderer (core/render_cpu.h)

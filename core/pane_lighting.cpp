@@ -170,6 +170,8 @@ void interior_totals(const Scene& scene, std::span<const PaneVisibility> visibil
   const auto bounce = [&](double flux, double r) { return area > 0 && r < 1 ? flux * r / (area * (1 - r)) : 0.0; };
   in.interreflected = {bounce(in.transmitted_flux.x, rho[0]), bounce(in.transmitted_flux.y, rho[1]),
                        bounce(in.transmitted_flux.z, rho[2])};
+  in.mean_luminance_cd_m2 =
+      area > 0 && rho[1] < 1 ? kMaxLuminousEfficacy * rho[1] * in.transmitted_flux.y / (kPi * area * (1 - rho[1])) : 0.0;
 }
 
 }  // namespace

@@ -172,6 +172,9 @@ struct InteriorLighting {
   /// The interreflected irradiance of the split-flux (integrating-sphere) estimate, uniform over the
   /// interior: Φ ρ̄ / (A (1 − ρ̄)) per channel, A the interior's area and ρ̄ its mean reflectance.
   Xyz interreflected;
+  /// The room's mean luminance in the same model, cd/m²: 683 ρ̄ Φ / (π A (1 − ρ̄)) of the Y channel
+  /// (first light plus interreflections, spread evenly). What the exposure meter takes for the stone.
+  double mean_luminance_cd_m2 = 0;
 };
 
 struct FrameLighting {

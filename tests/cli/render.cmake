@@ -7,7 +7,7 @@ vitrail_cli_test(cli_render_png_label ARGS render ${PROJECT_SOURCE_DIR}/data/sce
   --width 80 --height 60 --out ${RENDER_OUT}/chartres.png --label --exposure 3.74 --optics paper --samples rgb
   STDOUT "chartres\\.png: 80x60, .*, EV100 3\\.74")
 vitrail_cli_test(cli_render_auto_exposure ARGS render --time 2026-06-21T13:00:00 --width 64 --height 48 --out ${RENDER_OUT}/auto.png
-  STDOUT "auto\\.png: 64x48, .*, EV100 1[0-9]\\.[0-9][0-9]")
+  STDOUT "auto\\.png: 64x48, .*, EV100 (8|9|10)\\.[0-9][0-9]")  # the June noon interior, stone and glass metered
 vitrail_cli_test(cli_render_bad_exposure ARGS render --time 2026-06-21T15:00:00 --exposure adapt:0 RC 2
   STDERR "--exposure 'adapt:0': adapt:SECONDS needs a positive number of seconds")
 vitrail_cli_test(cli_render_cpu ARGS render --time 2026-06-21T15:00:00 --width 64 --height 48 --cpu --out ${RENDER_OUT}/cpu.exr
