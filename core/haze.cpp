@@ -19,12 +19,15 @@ void Haze::validate() const {
 Haze parse_haze(const std::string& text) {
   Haze h;
   const std::vector<std::string_view> parts = split_csv_line(text);
+  const auto bad = [&] {
+    return InputError("--haze '" + text + "': expected SCATTERING[,G[,ABSORPTION]] (per metre; e.g. 0.02,0.6)");
+  };
+  if (parts.empty() || parts.size() > 3) throw bad();
   const auto number = [&](std::size_t i) {
     const auto v = parse_double(parts[i]);
-    if (!v) throw InputError("--haze '" + text + "': expected SCATTERING[,G[,ABSORPTION]] (per metre; e.g. 0.02,0.6)");
+    if (!v) throw bad();
     return *v;
   };
-  if (parts.empty() || parts.size() > 3) number(0);
   h.scattering_per_m = number(0);
   if (parts.size() > 1) h.g = number(1);
   if (parts.size() > 2) h.absorption_per_m = number(2);

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/frame.h"
+#include "core/haze.h"
 #include "core/interior_geometry.h"
 #include "core/interior_light.h"
 #include "core/scene.h"
@@ -190,6 +191,48 @@ TEST(Interior, SensorsCoverTheFloorAndAvoidThePier) {
     EXPECT_NEAR(p.position.z, 1e-3, 1e-9);
   }
   EXPECT_THROW(floor_sensors(ref, 0.01, 0.0), InputError);
+}
+
+}  // namespace
+}  // namespace vitrail
+
+namespace vitrail {
+namespace {
+
+TEST(Haze, ReferenceMatchesTheSlabClosedForm) {
+  // A horizontal view ray at y = −3, z = 1 m running east crosses the beam of the box room's pane
+  // (sun due south at 30°) for x ∈ [−1, 1]: s ∈ [3, 5] from x = −4. There E = beam (normal to the
+  // beam, the point facing the sun), and μ = ω · L = 0.
+  const Scene scene = load_scene(kScenes / "box_room.toml");
+  const FramePipeline pipeline(scene);
+  const InteriorReference ref(scene);
+  const Frame f = pipeline.at(sun_at(180, 30));
+  const InteriorLighting& light = *f.lighting.interior;
+  Haze haze;
+  haze.scattering_per_m = 0.05;
+  haze.absorption_per_m = 0.01;
+  haze.g = 0.6;
+  const Xyz l = inscatter_reference(ref, light, haze, {-4, -3, 1}, {1, 0, 0}, 8.9, 8900);
+  const double expected = inscatter_slab(haze, 0.0, light.beam[0].y, 3.0, 5.0);
+  EXPECT_NEAR(l.y / expected, 1.0, 2e-3);
+  // The phase function integrates to 1 over the sphere (midpoint rule in μ).
+  double sum = 0;
+  for (int i = 0; i < 20000; ++i) sum += henyey_greenstein(-1 + (i + 0.5) / 10000.0, 0.6) * 2 * std::numbers::pi / 10000.0;
+  EXPECT_NEAR(sum, 1.0, 1e-6);
+  // No haze: nothing, exactly.
+  EXPECT_EQ(inscatter_reference(ref, light, Haze{}, {-4, -3, 1}, {1, 0, 0}, 8.9, 100).y, 0.0);
+}
+
+TEST(Haze, ParsesAndRejects) {
+  const Haze h = parse_haze("0.02,0.7,0.005");
+  EXPECT_DOUBLE_EQ(h.scattering_per_m, 0.02);
+  EXPECT_DOUBLE_EQ(h.g, 0.7);
+  EXPECT_DOUBLE_EQ(h.absorption_per_m, 0.005);
+  EXPECT_FALSE(parse_haze("0").on());
+  EXPECT_THROW(parse_haze("fog"), InputError);
+  EXPECT_THROW(parse_haze("0.02,1"), InputError);
+  EXPECT_THROW(parse_haze("nan"), InputError);
+  EXPECT_THROW(parse_haze("0.1,0.5,0.1,9"), InputError);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "core/frame.h"
+#include "core/haze.h"
 #include "core/interior_light.h"
 #include "gpu/context.h"
 #include "gpu/renderer.h"
@@ -138,6 +139,49 @@ TEST_F(InteriorGpu, NoInteriorComputesNone) {
   EXPECT_EQ(renderer.interior(), nullptr);
   const Frame frame = pipeline.at(sun_at(180, 35));
   EXPECT_FALSE(frame.lighting.interior.has_value());
+}
+
+}  // namespace
+}  // namespace vitrail::gpu
+
+namespace vitrail::gpu {
+namespace {
+
+TEST_F(InteriorGpu, ShaftsMatchTheSlabAndNoHazeIsByteIdentical) {
+  const Scene scene = load_scene(kScenes / "box_room.toml");
+  const FramePipeline pipeline(scene);
+  const Frame frame = pipeline.at(sun_at(180, 30));
+  const InteriorLighting& light = *frame.lighting.interior;
+  // Looking east along y = −3, z = 1 from x = −4: the centre pixel's ray crosses the beam over
+  // s ∈ [3, 5] and meets the east wall at 9 m.
+  const Camera camera{{-4, -3, 1}, {5, -3, 1}, 30};
+  constexpr int kW = 64, kH = 48;
+  InteriorOptions plain;
+  Renderer a(scene, pipeline.features(), kW, kH, plain);
+  a.set_camera(camera);
+  const RenderedFrame without = a.render(frame.lighting);
+  InteriorOptions zero;
+  zero.haze = parse_haze("0");
+  Renderer b(scene, pipeline.features(), kW, kH, zero);
+  b.set_camera(camera);
+  const RenderedFrame off = b.render(frame.lighting);
+  EXPECT_EQ(off.rgb, without.rgb);  // haze 0: nothing computed, the same bytes
+  EXPECT_EQ(off.luminance, without.luminance);
+
+  InteriorOptions hazy;
+  hazy.haze = parse_haze("0.05,0.6,0.01");
+  hazy.haze_steps = 256;
+  Renderer c(scene, pipeline.features(), kW, kH, hazy);
+  c.set_camera(camera);
+  const RenderedFrame with = c.render(frame.lighting);
+  // The pixel just right of and below the centre (its ray is within 0.3° of the axis).
+  const std::size_t k = with.index(kW / 2, kH / 2);
+  const glm::dvec3 d = c.camera().ray(kW / 2, kH / 2);
+  const double distance = (5.0 - (-4.0)) / d.x;
+  const double transmitted = without.luminance[k] * std::exp(-hazy.haze.extinction_per_m() * distance);
+  const double inscatter = (with.luminance[k] - transmitted) / kMaxLuminousEfficacy;  // Y, W m-2 sr-1
+  const double expected = inscatter_slab(hazy.haze, glm::dot(d, light.sun), light.beam[0].y, 3.0 / d.x, 5.0 / d.x);
+  EXPECT_NEAR(inscatter / expected, 1.0, 0.05);
 }
 
 }  // namespace
