@@ -39,12 +39,14 @@ void put(float* out, glm::dvec3 v, double w) {
   out[3] = static_cast<float>(w);
 }
 
-Program interior_program() {
-  char defines[200];
+Program interior_program(bool sun_down) {
+  char defines[240];
   std::snprintf(defines, sizeof defines, "#define SUN_TAN_RADIUS %.9g\n#define MAX_SUN_SAMPLES %d\n#define MAX_WINDOWS %d\n#line 2\n",
                 std::tan(kSunRadiusDeg * 3.14159265358979323846 / 180.0), kMaxSunSamples, kMaxWindows);
   const Shader vert(GL_VERTEX_SHADER, shader_with_prelude(shaders::shader_source("interior.vert"), defines), "interior.vert");
-  const Shader frag(GL_FRAGMENT_SHADER, shader_with_prelude(shaders::shader_source("interior.frag"), defines),
+  const Shader frag(GL_FRAGMENT_SHADER,
+                    shader_with_prelude(shaders::shader_source("interior.frag"),
+                                        (sun_down ? std::string("#define VITRAIL_SUN_DOWN 1\n") : std::string()) + defines),
                     "interior.frag");
   return Program({std::cref(vert), std::cref(frag)});
 }
@@ -87,7 +89,8 @@ InteriorPass::InteriorPass(const Scene& scene, const InteriorOptions& options)
       windows_(interior_windows(scene)),
       geometry_(build_interior_geometry(scene, windows_, options.max_edge_m)),
       atlas_(build_pane_atlas(scene, windows_, options.atlas_cell_m)),
-      program_(interior_program()),
+      program_(interior_program(false)),
+      sun_down_(interior_program(true)),
       sunmap_(Program::embedded({"sunmap.vert", "sunmap.frag"})),
       interior_map_(options.sun_map_size),
       building_map_(options.sun_map_size) {
@@ -169,6 +172,9 @@ void InteriorPass::prepare(const InteriorLighting& light) {
     sun_ = light.sun;
     sun_dirs_.clear();
     for (const glm::dvec3& d : sun_disk_directions(sun_, options_.sun_samples)) sun_dirs_.emplace_back(d);
+    facing_.clear();
+    for (std::size_t w = 0; w < windows_.size(); ++w)
+      if (glm::dot(windows_[w].n, sun_) > 0) facing_.push_back(static_cast<GLint>(w));
     draw_sun_maps();
   }
   if (options_.haze.on()) draw_beam_map();  // the beams change with the hour even for the same sun
@@ -296,8 +302,11 @@ void InteriorPass::draw(const glm::mat4& view_projection) const {
   glColorMaski(2, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
-  program_.use();
+  const Program& program = sun_up_ ? program_ : sun_down_;
+  program.use();
   glUniformMatrix4fv(0, 1, GL_FALSE, glm::value_ptr(view_projection));
+  glUniform1i(30, static_cast<GLint>(facing_.size()));
+  if (!facing_.empty()) glUniform1iv(31, static_cast<GLsizei>(facing_.size()), facing_.data());
   glUniform1i(1, static_cast<GLint>(windows_.size()));
   glUniform3f(2, static_cast<float>(sun_.x), static_cast<float>(sun_.y), static_cast<float>(sun_.z));
   glUniform1i(3, sun_up_ ? static_cast<GLint>(sun_dirs_.size()) : 0);

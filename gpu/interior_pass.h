@@ -55,7 +55,7 @@ private:
   std::vector<InteriorWindow> windows_;
   InteriorGeometry geometry_;
   PaneAtlas atlas_;
-  Program program_, sunmap_;
+  Program program_, sun_down_, sunmap_;
   Buffer vertices_, indices_, building_vertices_, building_indices_;
   Buffer windows_buffer_, sky_factors_, beams_, pane_ranges_, pane_vertices_, atlas_cells_;
   VertexArray vao_, building_vao_;
@@ -67,6 +67,7 @@ private:
   double texel_m_ = 0, depth_m_ = 1;
   glm::vec3 ambient_{0.0f};
   std::vector<glm::vec3> sun_dirs_;
+  std::vector<GLint> facing_;  // windows whose outward normal faces the sun
   // Light shafts (only with haze on).
   std::unique_ptr<Program> beammap_, haze_;
   Buffer pane_vertices_world_;

@@ -8,7 +8,8 @@
 // share of the sun's footprint on the glass (a disk of radius t·tan(0.2665°)) that falls on the
 // came strip around the nearest border of the central pane; the interior sun map (piers, tracery,
 // jambs, walls) is filtered over the same footprint; the building's sun map at the crossing point
-// says whether the building outside shades it.
+// says whether the building outside shades it. The VITRAIL_SUN_DOWN variant (the sun below the
+// horizon) has no direct term at all: llvmpipe pays for a branch's body even when no pixel takes it.
 #ifndef SUN_TAN_RADIUS
 #define SUN_TAN_RADIUS 0.004651  // tan(0.2665°): core kSunAngularRadiusDeg (injected by the C++ side)
 #endif
@@ -45,6 +46,8 @@ layout(location = 7) uniform float u_depth_m;       // metres per unit of sun-ma
 layout(location = 8) uniform float u_atlas_cell_m;  // pane atlas cell, metres
 layout(location = 9) uniform int u_pcf_taps;        // interior shadow taps (1, 4 or 8)
 layout(location = 10) uniform vec3 u_sun_dirs[MAX_SUN_SAMPLES];
+layout(location = 30) uniform int u_facing_count;        // windows whose outside faces the sun
+layout(location = 31) uniform int u_facing[MAX_WINDOWS];  // their indices
 layout(binding = 0) uniform sampler2DShadow u_interior_depth;
 layout(binding = 1) uniform sampler2DShadow u_building_depth;
 
@@ -121,14 +124,15 @@ void main() {
   vec3 e = v_sky + u_ambient;
   float sunlit = 0.0;
   float cos_p = dot(n, u_sun);
+#ifndef VITRAIL_SUN_DOWN
   if (u_sun_sample_count > 0 && cos_p > 0.0) {
     int best = -1;
     float t_best = 1e30;
     vec2 uv_best = vec2(0.0);
-    for (int w = 0; w < u_window_count; ++w) {
+    for (int f = 0; f < u_facing_count; ++f) {
+      int w = u_facing[f];
       vec4 nw = windows[w].n_lox;
       float dn = dot(u_sun, nw.xyz);
-      if (dn <= 0.0) continue;
       vec3 c = windows[w].center_came.xyz;
       float t = dot(c - p, nw.xyz) / dn;
       if (t <= 1e-4 || t >= t_best) continue;
@@ -177,6 +181,7 @@ void main() {
       }
     }
   }
+#endif
   vec3 xyz = v_reflectance / PI * e;
   o_color = vec4(XYZ_TO_LINEAR_SRGB * xyz, 683.0 * xyz.y);
   o_surface = v_surface;
