@@ -25,7 +25,7 @@ struct InteriorOptions {
   double atlas_cell_m = 0.02;   ///< pane atlas cell
   double max_edge_m = 2.0;       ///< tessellation of the mesh (the sky term is carried per vertex)
   Haze haze;                    ///< light shafts; off (σ_s = 0): no beam map, no shaft pass
-  int haze_steps = 24;          ///< ray-march steps per pixel (1..256)
+  int haze_steps = 48;          ///< ray-march steps per pixel (1..256)
   int beam_map_size = 1024;     ///< texels per side of the shafts' beam map
 };
 

@@ -24,15 +24,6 @@ const mat3 XYZ_TO_LINEAR_SRGB = mat3(3.2406, -0.9689, 0.0557,
                                      -1.5372, 1.8758, -0.2040,
                                      -0.4986, 0.0415, 1.0570);
 
-uint hash(uint x) {  // lowbias32, as core noise_hash()
-  x ^= x >> 16;
-  x *= 0x7feb352du;
-  x ^= x >> 15;
-  x *= 0x846ca68bu;
-  x ^= x >> 16;
-  return x;
-}
-
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   float depth = texelFetch(u_frame_depth, pixel, 0).r;
@@ -48,7 +39,9 @@ void main() {
   vec3 omega = ray / distance;
   float sigma_s = u_haze.x, sigma_t = u_haze.y, g = u_haze.z;
   float ds = distance / float(u_steps);
-  float jitter = float(hash(uint(pixel.x) * 1973u + uint(pixel.y) * 9277u) >> 8) / 16777216.0;
+  // Interleaved gradient noise (Jimenez 2014): neighbouring pixels take well-spread offsets, so the
+  // few steps inside a thin shaft average out over a pixel's neighbourhood instead of speckling it.
+  float jitter = fract(52.9829189 * fract(dot(vec2(pixel), vec2(0.06711056, 0.00583715))));
   vec3 sum = vec3(0.0);
   for (int i = 0; i < u_steps; ++i) {
     float s = (float(i) + jitter) * ds;
