@@ -76,6 +76,14 @@ GLuint make_texture(GLenum internal_format, int width, int height) {
   return id;
 }
 
+// Bilinear filtering, clamped at the edges: the sampled render targets (sun maps, beam map).
+void linear_clamped(GLuint id) {
+  glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(id, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
 }  // namespace
 
 namespace detail {
@@ -292,10 +300,7 @@ std::vector<float> Framebuffer::read_float() const {
 ColorTarget::ColorTarget(int width, int height) : width_(width), height_(height) {
   const GLuint color = make_texture(GL_RGBA16F, width, height);
   color_ = GlName<detail::delete_texture>(color);
-  glTextureParameteri(color, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(color, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTextureParameteri(color, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTextureParameteri(color, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  linear_clamped(color);
   depth_ = GlName<detail::delete_texture>(make_texture(GL_DEPTH_COMPONENT32F, width, height));
   GLuint fbo = 0;
   glCreateFramebuffers(1, &fbo);
@@ -331,10 +336,7 @@ DepthMap::DepthMap(int size) : size_(size) {
     throw InputError("sun map size " + std::to_string(size) + " is outside 16 .. " + std::to_string(max_texture));
   const GLuint id = make_texture(GL_DEPTH_COMPONENT32F, size, size);
   depth_ = GlName<detail::delete_texture>(id);
-  glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTextureParameteri(id, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTextureParameteri(id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  linear_clamped(id);
   glTextureParameteri(id, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
   glTextureParameteri(id, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
   GLuint fbo = 0;

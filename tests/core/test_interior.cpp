@@ -8,11 +8,11 @@
 
 #include "core/error.h"
 #include "core/frame.h"
+#include "tests/support/fixed_sun.h"
 #include "core/haze.h"
 #include "core/interior_geometry.h"
 #include "core/interior_light.h"
 #include "core/scene.h"
-#include "core/solar.h"
 #include "core/spectrum.h"
 
 namespace vitrail {
@@ -21,15 +21,7 @@ namespace {
 const std::filesystem::path kScenes = std::filesystem::path(VITRAIL_TESTS_DIR) / "scenes";
 constexpr double kDeg = std::numbers::pi / 180;
 
-SolarPosition sun_at(double azimuth, double elevation) {
-  SolarPosition p;
-  p.azimuth_deg = azimuth;
-  p.elevation_deg = elevation;
-  p.elevation_unrefracted_deg = elevation;
-  p.zenith_deg = 90 - elevation;
-  p.sun = enu_from_az_el(azimuth, elevation);
-  return p;
-}
+using test::sun_at;
 
 struct Pool {
   double area = 0, cx = 0, cy = 0, flux_w = 0, peak_y = 0;

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "core/frame.h"
+#include "tests/support/fixed_sun.h"
 #include "core/haze.h"
 #include "core/interior_light.h"
 #include "gpu/context.h"
@@ -19,15 +20,7 @@ namespace {
 
 const std::filesystem::path kScenes = std::filesystem::path(VITRAIL_TESTS_DIR) / "scenes";
 
-SolarPosition sun_at(double azimuth, double elevation) {
-  SolarPosition p;
-  p.azimuth_deg = azimuth;
-  p.elevation_deg = elevation;
-  p.elevation_unrefracted_deg = elevation;
-  p.zenith_deg = 90 - elevation;
-  p.sun = enu_from_az_el(azimuth, elevation);
-  return p;
-}
+using test::sun_at;
 
 class InteriorGpu : public ::testing::Test {
 protected:
