@@ -185,7 +185,8 @@ InteriorGeometry build_interior_geometry(const Scene& scene, std::span<const Int
   const Mesh& m = in.mesh;
   InteriorGeometry g;
   g.window_count = windows.size();
-  interior_area(in, g.area_m2, g.mean_reflectance);
+  g.area_m2 = in.area_m2;
+  g.mean_reflectance = in.mean_reflectance;
   g.lo = g.hi = m.vertices.empty() ? glm::dvec3(0) : glm::dvec3(m.vertices.front());
   for (glm::vec3 v : m.vertices) {
     g.lo = glm::min(g.lo, glm::dvec3(v));

@@ -164,9 +164,8 @@ void interior_totals(const Scene& scene, std::span<const PaneVisibility> visibil
   }
   for (std::size_t w = 0; w < scene.windows.size(); ++w)
     if (glass_area[w] > 0) in.window_sky[w] = (1.0 / glass_area[w]) * in.window_sky[w];
-  double area = 0;
-  std::array<double, 3> rho{};
-  interior_area(*scene.interior, area, rho);
+  const double area = scene.interior->area_m2;
+  const std::array<double, 3>& rho = scene.interior->mean_reflectance;
   const auto bounce = [&](double flux, double r) { return area > 0 && r < 1 ? flux * r / (area * (1 - r)) : 0.0; };
   in.interreflected = {bounce(in.transmitted_flux.x, rho[0]), bounce(in.transmitted_flux.y, rho[1]),
                        bounce(in.transmitted_flux.z, rho[2])};

@@ -12,6 +12,7 @@
 #include "core/data_path.h"
 #include "core/error.h"
 #include "core/glass.h"
+#include "core/interior_geometry.h"
 #include "core/scene_toml.h"
 #include "core/sites.h"
 #include "core/spectrum.h"
@@ -176,6 +177,7 @@ struct Reader {
       in.triangle_material[i] = object_material[o];
       in.triangle_is_floor[i] = in.mesh.object_names[o] == "floor";
     }
+    interior_area(in, in.area_m2, in.mean_reflectance);
     return in;
   }
 

@@ -82,6 +82,10 @@ struct Interior {
   std::vector<int> triangle_material;
   /// Per mesh triangle: whether its object is named "floor" (the sensors' plane and the floor AOV).
   std::vector<std::uint8_t> triangle_is_floor;
+  /// Total area (m²) and area-weighted reflectance per X, Y, Z channel, computed once on load
+  /// (interior_area(), interior_geometry.h): the interreflection estimate needs them every frame.
+  double area_m2 = 0;
+  std::array<double, 3> mean_reflectance{0, 0, 0};
   std::array<double, 3> reflectance(std::size_t triangle) const {
     const int m = triangle_material[triangle];
     return m < 0 ? std::array<double, 3>{kDefaultInteriorReflectance, kDefaultInteriorReflectance, kDefaultInteriorReflectance}

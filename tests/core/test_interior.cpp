@@ -67,6 +67,8 @@ TEST(Interior, SceneLoadsMaterialsAndFloor) {
   interior_area(in, area, rho);
   // 6 faces of 100 m² less the 4 m² opening, plus the pier's 4 × 0.4 × 5 m.
   EXPECT_NEAR(area, 100 + 100 + 4 * 50 - 4 + 8, 1e-5);  // float vertices
+  EXPECT_DOUBLE_EQ(in.area_m2, area);  // cached on load for the per-frame interreflection
+  EXPECT_DOUBLE_EQ(in.mean_reflectance[1], rho[1]);
 }
 
 TEST(Interior, PoolIsThePaneProjectedAlongTheSun) {
