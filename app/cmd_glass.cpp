@@ -49,7 +49,13 @@ Illuminant illuminant(const WavelengthGrid& grid, const std::optional<double>& s
     throw InputError("--sun-elevation " + fixed(e, 3) + ": expected (0, 90] degrees (no direct sun at or below the horizon)");
   const SampledSpectrum sun = direct_normal_spectrum(90 - e, 1.0);
   const SpectrumTable table{sun.wavelength_nm, sun.value};
-  return {grid.project([&](double nm) { return table.at(nm); }),
+  std::vector<double> values = grid.project([&](double nm) { return table.at(nm); });
+  // Just above the horizon the beam's air mass leaves no light to have a colour (xy would be 0/0).
+  const double lux = kMaxLuminousEfficacy * grid.to_xyz(values).y;
+  if (!(lux >= 1e-3))
+    throw InputError("--sun-elevation " + clip_for_message(std::to_string(e)) + ": the direct beam there gives " + fixed(lux, 6) +
+                     " lux, too little for a colour (it needs at least 0.001 lux)");
+  return {std::move(values),
           "direct sun at elevation " + fixed(e, 2) + " deg (SPCTRAL2, 1 AU, W m-2 nm-1)"};
 }
 

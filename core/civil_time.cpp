@@ -79,7 +79,7 @@ public:
     return value;
   }
   [[noreturn]] void fail(const std::string& expected) const {
-    throw InputError("malformed " + std::string(what_) + " '" + std::string(text_) + "': expected " + expected +
+    throw InputError("malformed " + std::string(what_) + " '" + clip_for_message(text_) + "': expected " + expected +
                      " at character " + std::to_string(pos_ + 1) +
                      " (ISO 8601, e.g. 2026-06-21T12:00:00+02:00 or -2000-03-21T12:00:00Z)");
   }
@@ -128,6 +128,12 @@ date::sys_days days_from_civil(CivilDate d) {
 }
 
 CivilDate civil_from_days(date::sys_days d) {
+  // date's years are 16-bit: beyond -32767..32767 they would wrap (+32768 reads as -32768).
+  static const date::sys_days last = date::sys_days{date::year{32767} / 12 / 31};
+  static const date::sys_days first = date::sys_days{julian::year_month_day{julian::year{-32767}, julian::month{1}, julian::day{1}}};
+  if (d > last || d < first)
+    throw InputError("the day " + std::string(d > last ? "after +32767-12-31" : "before -32767-01-01") +
+                     " is outside the calendar's years -32767..32767");
   if (d >= kGregorianStart) {
     const date::year_month_day ymd{d};
     return {static_cast<int>(ymd.year()), static_cast<unsigned>(ymd.month()), static_cast<unsigned>(ymd.day())};
@@ -197,7 +203,7 @@ Zone Zone::parse(std::string_view name) {
   } catch (const std::exception&) {
     std::vector<std::string> names;
     for (const auto& zone : date::get_tzdb().zones) names.push_back(std::string(zone.name()));
-    throw InputError("unknown time zone '" + std::string(text) + "'" + did_you_mean(text, names) +
+    throw InputError("unknown time zone '" + clip_for_message(text) + "'" + did_you_mean(text, names) +
                      ": give an IANA name such as Europe/Prague, or an offset such as +01:00");
   }
 }
@@ -368,7 +374,7 @@ Interval local_day(CivilDate d, const Zone& zone) {
 Microseconds parse_duration(std::string_view text) {
   const std::string_view t = trim(text);
   const auto bad = [&] {
-    return InputError("malformed duration '" + std::string(t) + "': expected e.g. 30s, 10min, 1h or 00:10");
+    return InputError("malformed duration '" + clip_for_message(t) + "': expected e.g. 30s, 10min, 1h or 00:10");
   };
   double value_s = 0;
   if (t.find(':') != std::string_view::npos) {
@@ -402,8 +408,10 @@ Microseconds parse_duration(std::string_view text) {
     else throw bad();
     value_s = *number * scale;
   }
+  // At most 100 years (3.15576e9 s): beyond that the microseconds leave the instants' range.
+  if (!(value_s <= 3.15576e9)) throw InputError("duration '" + clip_for_message(t) + "' is longer than the limit of 100 years");
   const auto us = static_cast<long long>(std::llround(value_s * 1e6));
-  if (!(us > 0)) throw InputError("duration '" + std::string(t) + "' must be longer than zero");
+  if (!(us > 0)) throw InputError("duration '" + clip_for_message(t) + "' must be longer than zero");
   return Microseconds{us};
 }
 

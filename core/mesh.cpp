@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 #include <tiny_obj_loader.h>
 
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/text.h"
 
@@ -26,14 +27,19 @@ glm::dvec3 MeshTransform::apply(glm::dvec3 p) const {
 
 namespace {
 
+constexpr std::size_t kMaxObjLineBytes = std::size_t{1} << 20;  // 1 MiB: a mesh linked to /dev/zero stops here
+
 // tinyobjloader reports neither line numbers nor out-of-range indices reliably, so a first pass
 // checks the statements it will read and names the line of the first bad one.
 void check_obj_lines(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw InputError(file.string() + ": the mesh is not a regular file (a directory or a device)");
   std::ifstream in(file);
   if (!in) throw InputError(file.string() + ": cannot open the mesh file");
   std::string line;
   std::size_t line_no = 0, vertices = 0;
-  while (std::getline(in, line)) {
+  while (read_bounded_line(in, line, kMaxObjLineBytes, file.string(), line_no + 1)) {
     ++line_no;
     const auto where = [&] { return file.string() + ":" + std::to_string(line_no) + ": "; };
     std::istringstream tokens(line);
@@ -43,7 +49,11 @@ void check_obj_lines(const std::filesystem::path& file) {
       int n = 0;
       std::string t;
       while (tokens >> t) {
-        if (!parse_double(t)) throw InputError(where() + "vertex coordinate '" + t + "' is not a number");
+        const auto v = parse_double(t);
+        if (!v) throw InputError(where() + "vertex coordinate '" + clip_for_message(t) + "' is not a number");
+        // tinyobjloader reads single precision: beyond ±1e9 the mesh is not a building (and past
+        // 3.4e38 the value would become inf).
+        if (std::abs(*v) > 1e9) throw InputError(where() + "vertex coordinate '" + clip_for_message(t) + "' is beyond the limit of ±1e9");
         ++n;
       }
       if (n != 3 && n != 4 && n != 6 && n != 7) throw InputError(where() + "a vertex needs x y z (got " + std::to_string(n) + " numbers)");
@@ -63,7 +73,7 @@ void check_obj_lines(const std::filesystem::path& file) {
       if (n < 3) throw InputError(where() + "a face needs at least 3 vertices (got " + std::to_string(n) + ")");
     } else if (keyword != "vt" && keyword != "vn" && keyword != "vp" && keyword != "l" && keyword != "p" &&
                keyword != "o" && keyword != "g" && keyword != "s" && keyword != "usemtl" && keyword != "mtllib") {
-      throw InputError(where() + "unknown OBJ statement '" + keyword + "'");
+      throw InputError(where() + "unknown OBJ statement '" + clip_for_message(keyword) + "'");
     }
   }
   if (vertices == 0) throw InputError(file.string() + ": the mesh has no vertices");

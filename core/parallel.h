@@ -1,31 +1,34 @@
 #pragma once
-// A minimal parallel-for over [0, n) on the machine's hardware threads (no pool: calls are coarse,
-// one per frame).
-#include <algorithm>
-#include <atomic>
+// parallel_for over [0, n) on oneTBB's persistent worker threads (libtbb-dev): no thread is started
+// per call, the work is balanced by stealing, and an exception thrown by the body cancels the
+// remaining iterations and is rethrown in the caller (the first one thrown wins).
 #include <cstddef>
-#include <thread>
-#include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 namespace vitrail {
 
-/// Calls fn(i) for every i in [0, n), spread over up to `threads` threads (0 = hardware threads).
-/// fn must be safe to call concurrently for different i.
+/// Calls fn(i) for every i in [0, n), spread over up to `threads` threads (0 = all of TBB's, which is
+/// the machine's hardware threads). fn must be safe to call concurrently for different i. An
+/// exception thrown by fn propagates to the caller; the iterations not yet started are not run.
 template <class F>
 void parallel_for(std::size_t n, F&& fn, unsigned threads = 0) {
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, n));
-  if (threads <= 1) {
+  if (n == 0) return;
+  const auto body = [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) fn(i);
+  };
+  if (threads == 1 || n == 1) {
     for (std::size_t i = 0; i < n; ++i) fn(i);
     return;
   }
-  std::atomic<std::size_t> next{0};
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t)
-    pool.emplace_back([&] {
-      for (std::size_t i; (i = next.fetch_add(1)) < n;) fn(i);
-    });
-  for (std::thread& t : pool) t.join();
+  if (threads == 0) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), body);
+  } else {
+    tbb::task_arena arena(static_cast<int>(threads));
+    arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), body); });
+  }
 }
 
 }  // namespace vitrail

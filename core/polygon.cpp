@@ -43,21 +43,72 @@ double signed_area(const Polygon& p) {
   return a / 2;
 }
 
+namespace {
+
+// The first crossing pair (i, j), i < j, in the order of the all-pairs scan, found through a uniform
+// grid over the bounding box: each edge is tested only against the edges sharing a cell with it, so
+// an outline of n short edges costs about O(n) instead of O(n²) (a 100 000-vertex outline loads in
+// well under a second).
+std::optional<std::pair<std::size_t, std::size_t>> first_crossing(const Polygon& p) {
+  const std::size_t n = p.size();
+  const auto edge = [&](std::size_t i) { return std::pair{p[i], p[(i + 1) % n]}; };
+  const auto crossing = [&](std::size_t i, std::size_t j) {
+    if (j == i + 1 || (i == 0 && j == n - 1)) return false;  // neighbours share a vertex
+    const auto [a, b] = edge(i);
+    const auto [c, d] = edge(j);
+    return segments_intersect(a, b, c, d);
+  };
+  std::optional<std::pair<std::size_t, std::size_t>> best;
+  const auto consider = [&](std::size_t i, std::size_t j) {
+    if (i > j) std::swap(i, j);
+    if (best && std::pair{i, j} >= *best) return;
+    if (crossing(i, j)) best = std::pair{i, j};
+  };
+  if (n <= 64) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j)
+        if (crossing(i, j)) return std::pair{i, j};
+    return std::nullopt;
+  }
+  glm::dvec2 lo = p.front(), hi = p.front();
+  for (const glm::dvec2& v : p) lo = glm::min(lo, v), hi = glm::max(hi, v);
+  const glm::dvec2 size = glm::max(hi - lo, glm::dvec2(1e-300));
+  const int cells = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(n))));
+  const auto cell_of = [&](double v, double l, double s) {
+    return std::clamp(static_cast<int>((v - l) / s * cells), 0, cells - 1);
+  };
+  std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(cells) * static_cast<std::size_t>(cells));
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto [a, b] = edge(i);
+    const int x0 = cell_of(std::min(a.x, b.x), lo.x, size.x), x1 = cell_of(std::max(a.x, b.x), lo.x, size.x);
+    const int y0 = cell_of(std::min(a.y, b.y), lo.y, size.y), y1 = cell_of(std::max(a.y, b.y), lo.y, size.y);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        grid[static_cast<std::size_t>(y) * static_cast<std::size_t>(cells) + static_cast<std::size_t>(x)].push_back(
+            static_cast<std::uint32_t>(i));
+  }
+  for (const auto& bucket : grid)
+    for (std::size_t a = 0; a < bucket.size(); ++a)
+      for (std::size_t b = a + 1; b < bucket.size(); ++b) consider(bucket[a], bucket[b]);
+  return best;
+}
+
+}  // namespace
+
 std::optional<std::string> polygon_problem(const Polygon& p, double min_area) {
   if (p.size() < 3) return "needs at least 3 vertices (has " + std::to_string(p.size()) + ")";
   for (const glm::dvec2& v : p)
     if (!std::isfinite(v.x) || !std::isfinite(v.y)) return std::string("has a vertex that is not a finite number");
+  for (const glm::dvec2& v : p)
+    if (std::abs(v.x) > kMaxPolygonExtentM || std::abs(v.y) > kMaxPolygonExtentM)
+      return "has a vertex beyond the limit of " + std::to_string(static_cast<int>(kMaxPolygonExtentM)) +
+             " m from the window centre";
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i)
     if (p[i] == p[(i + 1) % n]) return "is degenerate (vertices " + std::to_string(i + 1) + " and " +
                                        std::to_string((i + 1) % n + 1) + " coincide)";
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 1; j < n; ++j) {
-      if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share a vertex
-      if (segments_intersect(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n]))
-        return "is self-intersecting (edges " + std::to_string(i + 1) + " and " + std::to_string(j + 1) + " cross)";
-    }
-  }
+  if (const auto c = first_crossing(p))
+    return "is self-intersecting (edges " + std::to_string(c->first + 1) + " and " + std::to_string(c->second + 1) + " cross)";
   const double area = std::abs(signed_area(p));
   if (area <= min_area) {
     char buf[64];
@@ -174,11 +225,17 @@ std::vector<glm::dvec2> stratified_points(const Polygon& p, int count, double in
   glm::dvec2 lo = p.front(), hi = p.front();
   for (const glm::dvec2& v : p) lo = glm::min(lo, v), hi = glm::max(hi, v);
   const glm::dvec2 size = hi - lo;
-  const double fill = std::abs(signed_area(p)) / std::max(size.x * size.y, 1e-300);
+  // Outlines are bounded (polygon_problem): a non-finite box would make the fill NaN and the
+  // refinement below never end.
+  VITRAIL_CHECK(std::isfinite(size.x) && std::isfinite(size.y));
+  double fill = std::abs(signed_area(p)) / std::max(size.x * size.y, 1e-300);
+  if (!(fill > 1e-3)) fill = 1e-3;  // NaN included
   std::mt19937_64 rng(seed);
   // A multi-jittered pattern over the bounding box with about count / fill cells, refined until
-  // enough of its points fall inside the glass (the inset region is smaller than the polygon).
-  for (double want = count / std::max(fill, 1e-3);; want *= 1.5) {
+  // enough of its points fall inside the glass (the inset region is smaller than the polygon); at
+  // most 40 refinements (1.5^40 ≈ 1e7 times the first grid, far past the cell cap).
+  int rounds = 0;
+  for (double want = count / fill;; want *= 1.5) {
     const double aspect = size.x / std::max(size.y, 1e-300);
     const int nx = std::max(1, static_cast<int>(std::lround(std::sqrt(want * aspect))));
     const int ny = std::max(1, static_cast<int>(std::lround(want / nx)));
@@ -187,7 +244,8 @@ std::vector<glm::dvec2> stratified_points(const Polygon& p, int count, double in
       const glm::dvec2 q = lo + s * size;
       if (contains(p, q) && (inset <= 0 || distance_to_border(p, q) >= inset)) points.push_back(q);
     }
-    if (static_cast<int>(points.size()) >= std::max(1, count * 3 / 4) || nx * ny > 64 * count + 4096)
+    if (static_cast<int>(points.size()) >= std::max(1, count * 3 / 4) ||
+        static_cast<double>(nx) * ny > 64.0 * count + 4096 || ++rounds >= 40)
       return points.empty() ? std::vector<glm::dvec2>{centroid(p)} : points;
   }
 }

@@ -14,9 +14,12 @@ using Polygon = std::vector<glm::dvec2>;
 
 /// Signed area (positive when counter-clockwise).
 double signed_area(const Polygon& p);
+/// How far a pane outline may reach from its window centre, metres (a bound on the geometry: a
+/// 1e300 m polygon would make its area infinite).
+inline constexpr double kMaxPolygonExtentM = 1000.0;
 /// Why the polygon is not a valid pane outline ("needs at least 3 vertices", "is degenerate (area
-/// 1e-9 m²)", "is self-intersecting (edges 1 and 3 cross)"), or nullopt when it is simple with an
-/// area above `min_area`.
+/// 1e-9 m²)", "is self-intersecting (edges 1 and 3 cross)", "has a vertex beyond the limit of 1000 m"),
+/// or nullopt when it is simple with an area above `min_area`. About linear in the vertex count.
 std::optional<std::string> polygon_problem(const Polygon& p, double min_area = 1e-6);
 /// Even-odd containment.
 bool contains(const Polygon& p, glm::dvec2 q);

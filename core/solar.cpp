@@ -49,10 +49,12 @@ std::optional<Observer::Problem> Observer::problem() const {
   if (!std::isfinite(longitude_deg)) return Problem{"longitude", "must be a finite number of degrees"};
   if (!(elevation_m > -11000.0 && elevation_m < 44000.0))
     return Problem{"elevation", num(elevation_m) + " m is outside (-11000, 44000) m"};
-  if (pressure_mbar && !(*pressure_mbar > 0.0 && *pressure_mbar < 5000.0))
-    return Problem{"pressure", num(*pressure_mbar) + " mbar is outside (0, 5000) mbar"};
-  if (!(temperature_c > -273.15 && temperature_c < 6000.0))
-    return Problem{"temperature", num(temperature_c) + " degC is below absolute zero or implausible"};
+  // SPA's ranges: pressure 0..5000 mbar inclusive (0: no refraction), temperature above -273 degC
+  // (its refraction term divides by 273 + T) and at most 6000 degC.
+  if (pressure_mbar && !(*pressure_mbar >= 0.0 && *pressure_mbar <= 5000.0))
+    return Problem{"pressure", num(*pressure_mbar) + " mbar is outside [0, 5000] mbar"};
+  if (!(temperature_c > -273.0 && temperature_c <= 6000.0))
+    return Problem{"temperature", num(temperature_c) + " degC is outside (-273, 6000] degC"};
   if (!(refraction_deg >= 0.0 && refraction_deg < 5.0))
     return Problem{"refraction", num(refraction_deg) + " degrees is outside [0, 5)"};
   return std::nullopt;
@@ -76,6 +78,10 @@ Enu enu_from_az_el(double azimuth_deg, double elevation_deg) {
 SolarCalculator::SolarCalculator(const Observer& observer, TimeScales scales, SolarAlgorithm algorithm)
     : observer_(observer), scales_(scales), algorithm_(algorithm) {
   observer_.validate();
+  // SPA's range for ΔT is ±8000 s; ΔUT1 is within ±1 s by definition of UTC.
+  if (scales_.delta_t_s && !(std::abs(*scales_.delta_t_s) <= 8000.0))
+    throw InputError("delta_t: must be a finite number of seconds within [-8000, 8000]");
+  if (!(std::abs(scales_.delta_ut1_s) <= 1.0)) throw InputError("delta_ut1: must be a finite number of seconds within [-1, 1]");
   spa::Site s;
   s.latitude = observer.latitude_deg;
   s.longitude = Math::AngNormalize(observer.longitude_deg);

@@ -9,6 +9,7 @@
 #include <GeographicLib/Math.hpp>
 
 #include "core/data_path.h"
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/text.h"
 
@@ -33,40 +34,39 @@ namespace {
 }  // namespace
 
 std::vector<SpectrumTable> read_spectrum_csv(const std::string& path, std::size_t columns) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
+  CsvOptions options;
+  options.comment = '#';
+  CsvReader reader = CsvReader::open(path, "spectrum CSV", options);
   std::vector<SpectrumTable> tables(columns);
-  std::vector<std::string_view> header;
-  std::string header_line, line;
-  for (int line_no = 1; std::getline(in, line); ++line_no) {
-    const std::string_view text = trim(line);
-    if (text.empty() || text.front() == '#') continue;
-    const std::string where = path + ":" + std::to_string(line_no);
-    if (header.empty()) {
-      header_line = std::string(text);
-      header = split_csv_line(header_line);
-      if (header.size() != columns + 1)
+  std::optional<CsvHeader> header;
+  std::vector<std::string> fields;
+  while (reader.next(fields)) {
+    const std::string where = reader.where();
+    if (!header) {
+      header.emplace(fields, where);  // names must be unique
+      if (header->size() != columns + 1)
         throw InputError(where + ": expected " + std::to_string(columns + 1) + " columns in the header, found " +
-                         std::to_string(header.size()));
+                         std::to_string(header->size()));
       continue;
     }
-    const auto fields = split_csv_line(text);
     if (fields.size() != columns + 1)
       throw InputError(where + ": expected " + std::to_string(columns + 1) + " fields, found " +
                        std::to_string(fields.size()));
     for (std::size_t c = 0; c <= columns; ++c) {
       const auto v = parse_double(fields[c]);
-      if (!v) throw InputError(where + ": column '" + std::string(header[c]) + "': '" + std::string(fields[c]) + "' is not a number");
+      const std::string& name = header->names()[c];
+      if (!v) throw InputError(where + ": column '" + name + "': '" + clip_for_message(fields[c]) + "' is not a number");
       if (c == 0) {
+        if (!(*v > 0 && *v <= 1e5)) throw InputError(where + ": column '" + name + "': the wavelength must be in (0, 1e5] nm");
         if (!tables[0].wavelength_nm.empty() && *v <= tables[0].wavelength_nm.back())
-          throw InputError(where + ": column '" + std::string(header[0]) + "': wavelengths must increase");
+          throw InputError(where + ": column '" + name + "': wavelengths must increase");
         for (auto& t : tables) t.wavelength_nm.push_back(*v);
       } else {
         tables[c - 1].value.push_back(*v);
       }
     }
   }
-  if (header.empty() || tables[0].wavelength_nm.size() < 2)
+  if (!header || tables[0].wavelength_nm.size() < 2)
     throw InputError(path + ": needs a header row and at least two data rows");
   return tables;
 }

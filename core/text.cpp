@@ -34,6 +34,19 @@ std::string fixed(double v, int decimals) {
   return buf;
 }
 
+std::string round_trip(double v) {
+  char buf[64];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc{} ? std::string(buf, end) : std::string("nan");
+}
+
+std::string clip_for_message(std::string_view text, std::size_t max_bytes) {
+  if (text.size() <= max_bytes) return std::string(text);
+  std::size_t cut = max_bytes;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 sequence
+  return std::string(text.substr(0, cut)) + "...(" + std::to_string(text.size()) + " bytes)";
+}
+
 std::optional<double> parse_double(std::string_view text) {
   text = trim(text);
   if (!text.empty() && text.front() == '+') text.remove_prefix(1);
@@ -72,17 +85,20 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 std::optional<std::string> closest_match(std::string_view name, std::span<const std::string> candidates) {
+  // A typo changes a few characters; beyond a third of the name it is a different word.
+  const std::size_t limit = std::max<std::size_t>(2, name.size() / 3);
+  if (name.size() > 256) return std::nullopt;
   std::optional<std::string> best;
   std::size_t best_distance = 0;
   for (const std::string& c : candidates) {
+    const std::size_t gap = c.size() > name.size() ? c.size() - name.size() : name.size() - c.size();
+    if (gap > limit) continue;  // the distance is at least the difference in length
     const std::size_t d = edit_distance(name, c);
     if (!best || d < best_distance) {
       best = c;
       best_distance = d;
     }
   }
-  // A typo changes a few characters; beyond a third of the name it is a different word.
-  const std::size_t limit = std::max<std::size_t>(2, name.size() / 3);
   if (!best || best_distance > limit) return std::nullopt;
   return best;
 }

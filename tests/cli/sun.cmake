@@ -20,9 +20,9 @@ vitrail_cli_test(cli_sun_dateline ARGS sun --lat 1.87 --lon -157.4 --tz Pacific/
   STDOUT "00:00:00  2026-06-20T10:00:00Z")
 vitrail_cli_test(cli_sun_far_year ARGS sun --date -2000-06-21 --step 12h STDOUT "date -2000-06-21.*day normal")
 vitrail_cli_test(cli_sun_batch ARGS sun --batch ${CLI_DATA}/sun/batch.csv
-  STDOUT "time,latitude,longitude,elevation,pressure,temperature,delta_t,zenith,azimuth,elevation,sunrise,transit,sunset,day\n2003-10-17T12:30:30-07:00,39.742476,-105.1786,1830.14,820,11,67,50.11162[0-9],194.34024[0-9],39.88837[0-9],2003-10-17T06:12:43-07:00,2003-10-17T11:46:05-07:00,2003-10-17T17:18:5[0-9]-07:00,normal\n.*,polar-day\n.*,polar-night\n")
+  STDOUT "time,latitude,longitude,site_elevation_m,pressure,temperature,delta_t,sun_zenith_deg,sun_azimuth_deg,sun_elevation_deg,sunrise,transit,sunset,day\n2003-10-17T12:30:30-07:00,39.742476,-105.1786,1830.14,820,11,67,50.11162[0-9],194.34024[0-9],39.88837[0-9],2003-10-17T06:12:43-07:00,2003-10-17T11:46:05-07:00,2003-10-17T17:18:5[0-9]-07:00,normal\n.*,polar-day\n.*,polar-night\n")
 vitrail_cli_test(cli_sun_batch_jd ARGS sun --batch ${CLI_DATA}/sun/batch_jd.csv --algorithm fast
-  STDOUT "jd,latitude,longitude,zenith.*\n2452930.312847,39.742476,-105.1786,50.1")
+  STDOUT "jd,latitude,longitude,sun_zenith_deg.*\n2452930.312847,39.742476,-105.1786,50.1")
 vitrail_cli_test(cli_sun_version ARGS --version STDOUT "vitrail [0-9]+\\.[0-9]+\\.[0-9]+")
 
 # Bad input: exit 2, one line naming what and where, nothing on stdout.

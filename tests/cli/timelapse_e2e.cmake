@@ -59,7 +59,7 @@ if(NOT nrows EQUAL 17)  # header + 4 instants × 4 panes
   message(FATAL_ERROR "panes.csv has ${nrows} lines, expected 17")
 endif()
 list(GET rows 0 header)
-if(NOT header STREQUAL "time_utc,time_local,sun_azimuth,sun_elevation,pane,glass,sunlit_fraction,sky_view,luminance_cd_m2,illuminance_lux,r,g,b")
+if(NOT header STREQUAL "time_utc,time_local,sun_azimuth_deg,sun_elevation_deg,pane,glass,sunlit_fraction,sky_view,luminance_cd_m2,illuminance_lux,r,g,b")
   message(FATAL_ERROR "unexpected header: ${header}")
 endif()
 set(previous "")
