@@ -10,6 +10,7 @@
 #include <GeographicLib/Math.hpp>
 
 #include "core/data_path.h"
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/text.h"
 
@@ -24,44 +25,31 @@ namespace {
 std::vector<std::vector<double>> read_numeric_csv(std::string_view relative,
                                                   const std::vector<std::string_view>& header) {
   const std::string path = data_file(relative).string();
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
+  CsvReader reader = CsvReader::open(path, "data table");
   std::vector<std::vector<double>> columns(header.size());
-  std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line_no > 1 && trim(line).empty()) continue;
-    std::size_t start = 0;
+  std::vector<std::size_t> index;  // file column of each wanted column, looked up by name
+  std::vector<std::string> fields;
+  std::size_t width = 0;
+  while (reader.next(fields)) {
+    const std::string where = reader.where();
+    if (index.empty()) {
+      const CsvHeader names(fields, where);
+      for (std::string_view h : header) index.push_back(names.require(h));
+      width = names.size();
+      continue;
+    }
+    if (fields.size() != width)
+      throw InputError(where + ": expected " + std::to_string(width) + " fields, found " + std::to_string(fields.size()));
     for (std::size_t col = 0; col < header.size(); ++col) {
-      const std::size_t comma = line.find(',', start);
-      const bool last = col + 1 == header.size();
-      if (comma == std::string::npos && !last)
-        throw InputError(path + ":" + std::to_string(line_no) + ": expected " +
-                         std::to_string(header.size()) + " fields, found " + std::to_string(col + 1));
-      if (comma != std::string::npos && last)
-        throw InputError(path + ":" + std::to_string(line_no) + ":" + std::to_string(comma + 1) +
-                         ": more than " + std::to_string(header.size()) + " fields");
-      const std::string_view field =
-          std::string_view(line).substr(start, last ? std::string::npos : comma - start);
-      const std::string where = path + ":" + std::to_string(line_no) + ":" + std::to_string(start + 1);
-      if (line_no == 1) {
-        if (trim(field) != header[col])
-          throw InputError(where + ": header column " + std::to_string(col + 1) + " is '" +
-                           std::string(trim(field)) + "', expected '" + std::string(header[col]) + "'");
-      } else {
-        const std::optional<double> v = parse_double(field);
-        if (!v) throw InputError(where + ": " + std::string(header[col]) + " is not a number: '" +
-                                 std::string(field) + "'");
-        if (col == 0 && !columns[0].empty() && *v <= columns[0].back())
-          throw InputError(where + ": wavelengths must strictly increase");
-        columns[col].push_back(*v);
-      }
-      start = comma + 1;
+      const std::string& field = fields[index[col]];
+      const std::optional<double> v = parse_double(field);
+      if (!v) throw InputError(where + ": column '" + std::string(header[col]) + "': '" + clip_for_message(field) + "' is not a number");
+      if (col == 0 && !columns[0].empty() && *v <= columns[0].back())
+        throw InputError(where + ": column '" + std::string(header[col]) + "': wavelengths must strictly increase");
+      columns[col].push_back(*v);
     }
   }
-  if (line_no == 0) throw InputError(path + ": empty file");
+  if (index.empty()) throw InputError(path + ": empty file");
   if (columns[0].size() < 2) throw InputError(path + ": fewer than two data rows");
   return columns;
 }
@@ -203,6 +191,11 @@ SampledSpectrum extraterrestrial_spectrum(double earth_sun_distance_au) {
   const double scale = 1 / (earth_sun_distance_au * earth_sun_distance_au);
   for (double& v : s.value) v *= scale;
   return s;
+}
+
+SampledSpectrum ozone_absorption_coefficients() {
+  const Spctral2Table& t = spctral2_table();
+  return SampledSpectrum{t.nm, t.ao};
 }
 
 SampledSpectrum direct_normal_spectrum(double zenith_deg, double earth_sun_distance_au,

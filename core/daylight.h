@@ -36,6 +36,10 @@ SampledSpectrum direct_normal_spectrum(double zenith_deg, double earth_sun_dista
 /// 300-4000 nm) at an Earth-sun distance in AU: the mean-distance values times 1/R².
 SampledSpectrum extraterrestrial_spectrum(double earth_sun_distance_au);
 
+/// SPCTRAL2's ozone absorption coefficients a_o(λ) (1/atm-cm) on its 122 wavelengths: the Chappuis
+/// band (500-700 nm) that keeps the twilight sky blue (twilight.h).
+SampledSpectrum ozone_absorption_coefficients();
+
 /// Aerosol and ground parameters of SPCTRAL2's diffuse (sky) irradiance, Bird & Riordan 1984 §3.
 /// The defaults are the report's rural aerosol model and a grass-like ground (docs/daylight.md).
 struct DiffuseParameters {

@@ -11,9 +11,7 @@ SeriesFrame series_frame(const FramePipeline& pipeline, const Frame& frame) {
   SeriesFrame s;
   s.sun = frame.sun;
   s.panes.resize(scene.panes.size());
-  const bool sun_up = frame.sun.sun.up > 0;
-  const double direct_normal_lux =
-      sun_up ? photometric(direct_normal_spectrum(frame.sun.zenith_deg, frame.sun.earth_sun_distance_au)) : 0.0;
+  const double direct_normal_lux = frame.sun.sun.up > 0 ? frame.direct_normal_lux : 0.0;
   RenderFeatures head_on = pipeline.features();
   head_on.thickness_noise = false;
   head_on.ripple = false;
@@ -26,7 +24,8 @@ SeriesFrame series_frame(const FramePipeline& pipeline, const Frame& frame) {
     p.sky_view = v.sky_view;
     const double cos_i = glm::dot(w.frame.n, sun);
     p.direct_illuminance_lux = cos_i > 0 ? direct_normal_lux * cos_i * v.sunlit_fraction : 0.0;
-    p.illuminance_lux = p.direct_illuminance_lux + v.sky_illuminance_lux;
+    p.ground_illuminance_lux = v.ground_illuminance_lux;
+    p.illuminance_lux = p.direct_illuminance_lux + v.sky_illuminance_lux + v.ground_illuminance_lux;
     const Xyz xyz = shade_pixel(frame.lighting.panes[i], frame.lighting.lprime, -w.frame.n, PaneDetail{}, head_on);
     p.luminance_cd_m2 = 683.0 * xyz.y;
     const Rgb rgb = xyz_to_linear_srgb(xyz);

@@ -15,8 +15,10 @@ struct PaneSample {
   /// diffuse and lobe terms of shade_pixel() without antique detail.
   double luminance_cd_m2 = 0;
   /// Illuminance on the pane's outer face, lux: direct sun (× cos incidence × sunlit fraction) plus
-  /// the sky's share through occlusion.
+  /// the sky's share through occlusion plus the light the ground reflects onto it.
   double illuminance_lux = 0;
+  /// Its ground-reflected part alone, lux.
+  double ground_illuminance_lux = 0;
   /// Its direct-sun part alone, lux.
   double direct_illuminance_lux = 0;
   /// Linear sRGB of the transmitted light seen head-on, scaled so that 0.2126 r + 0.7152 g + 0.0722 b is

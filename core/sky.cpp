@@ -142,7 +142,7 @@ Enu pattern_sun(Enu sun) {
 }
 
 double denominator(const CieSkyType& t, const Enu& sun) {
-  if (t.traditional_overcast()) return 1;
+  if (t.traditional_overcast() || t.perez) return 1;
   const double zs = std::atan2(std::hypot(sun.east, sun.north), sun.up);
   return indicatrix_rad(zs, sun.up, t.c, t.d, t.e) * gradation_cos(1, t.a, t.b);
 }
@@ -152,6 +152,13 @@ double relative_unit(const CieSkyType& t, const Enu& dir, const Enu& sun, double
   if (dir.up < 0) return 0;
   if (t.traditional_overcast()) return (1 + 2 * dir.up) / 3;
   const double chi = angle_between(dir, sun);
+  if (t.perez) {
+    // Perez 1993 Eq. 1; cos Z floored at 0.01 as Radiance's gendaymtx does, so that b > 0 stays finite.
+    const double cos_chi = dot(dir, sun);
+    const double l = (1 + t.a * std::exp(t.b / std::max(dir.up, 0.01))) *
+                     (1 + t.c * std::exp(t.d * chi) + t.e * cos_chi * cos_chi);
+    return std::isfinite(l) ? std::max(0.0, l) : 0.0;
+  }
   return indicatrix_rad(chi, dot(dir, sun), t.c, t.d, t.e) * gradation_cos(dir.up, t.a, t.b) / denom;
 }
 
@@ -275,6 +282,12 @@ double CieSky::relative_integral(Enu normal, int nodes) const {
     const double band = std::acos(std::clamp(-type_.b, 0.1, 0.7));
     for (double c : {-band, band})
       if (c > psi_lo && c < psi_hi) psi_cuts.push_back(c);
+    // A Perez sky with b > 0 brightens toward the horizon as exp(b / cos Z) down to the cos Z = 0.01
+    // floor: geometric cuts toward the horizon give that sliver panels of its own.
+    if (type_.perez && type_.b > 0)
+      for (double cz : {0.3, 0.1, 0.03, 0.01, 0.003})
+        for (double c : {-std::acos(cz), std::acos(cz)})
+          if (c > psi_lo && c < psi_hi) psi_cuts.push_back(c);
   }
   std::sort(psi_cuts.begin(), psi_cuts.end());
 

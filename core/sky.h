@@ -24,6 +24,10 @@ struct CieSkyType {
   double a = 0, b = 0;        ///< gradation φ(Z) = 1 + a exp(b / cos Z); b < 0
   double c = 0, d = 0, e = 0; ///< indicatrix f(χ) = 1 + c [exp(dχ) − exp(dπ/2)] + e cos²χ
   std::string description;
+  /// The Perez, Seals & Michalsky (1993) all-weather form (perez_sky.h, type 0): f(χ) = 1 + c exp(dχ) +
+  /// e cos²χ without the −exp(dπ/2) term, b of either sign (cos Z floored at 0.01 in φ), negative
+  /// luminances clamped to 0, and no f(Z_s) φ(0) denominator (the scale comes from D_v alone).
+  bool perez = false;
   bool traditional_overcast() const { return type == 16; }
 };
 

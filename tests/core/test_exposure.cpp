@@ -132,8 +132,10 @@ TEST(Exposure, MeterAtLowResolutionReadsTheFullFramesKey) {
   Camera away = scene.camera;
   away.look_at = {0.0, 5.0, -20.0};
   EXPECT_FALSE(ExposureMeter(scene, away, pipeline.features(), 64, 48).key(f.lighting).has_value());
-  // Night: no key.
-  EXPECT_FALSE(meter.key(pipeline.at(parse_iso8601("2026-06-21T01:00:00", Zone::parse(scene.site.zone))).lighting).has_value());
+  // Night (the sun more than 18° down: no twilight): no key. A June night in Prague is never that dark
+  // (the sun stays above −17°), so the night is December's.
+  EXPECT_FALSE(meter.key(pipeline.at(parse_iso8601("2026-12-21T01:00:00", Zone::parse(scene.site.zone))).lighting).has_value());
+  EXPECT_TRUE(meter.key(pipeline.at(parse_iso8601("2026-06-21T01:00:00", Zone::parse(scene.site.zone))).lighting).has_value());
 }
 
 }  // namespace
