@@ -164,8 +164,24 @@ def pointed_arch(tau0, tau1, springing, rise=None):
 # ----------------------------------------------------------------------------------------------
 # Windows (from the scene TOML; outlines exactly as core/windows.cpp generates the panes)
 
+def design_frame(w):
+    """An svg window (data/designs/) as the lancet or rose whose outline its design keeps: the root's
+    data-frame-* attributes (written by data/designs/make_designs.py)."""
+    import xml.etree.ElementTree as ET
+    root = ET.parse(os.path.join(SCENES, w["svg"])).getroot()
+    f = {k[len("data-frame-"):].replace("-", "_"): v for k, v in root.attrib.items() if k.startswith("data-frame-")}
+    if f.get("layout") not in ("lancet", "rose"):
+        raise SystemExit("window %s: %s has no data-frame-layout (lancet, rose)" % (w["name"], w["svg"]))
+    out = dict(w, layout=f.pop("layout"))
+    for k, v in f.items():
+        out[k] = v if k == "arch" else (int(v) if k in ("rows", "columns", "petals", "rings") else float(v))
+    return out
+
+
 class Window:
     def __init__(self, w, axis):
+        if "svg" in w:
+            w = design_frame(w)
         self.name = w["name"]
         self.layout = w.get("layout", "")
         if abs(w.get("tilt", 90.0) - 90.0) > 1e-9:
