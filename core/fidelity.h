@@ -14,17 +14,19 @@ struct Fidelity {
   std::string preset = "balanced";
   SolarAlgorithm solar = SolarAlgorithm::spa;
   int spectral_samples = 16;  ///< 0 = rgb, else 4..81 over 380-780 nm
-  int shadow_samples = 64;    ///< sample points per pane
+  int shadow_samples = 64;    ///< sample points per pane of kSampleReferenceArea or more (occlusion.h)
   int sun_samples = 4;        ///< directions over the sun's disk per sample point
   SkyModel sky = SkyModel::cie;
   int sky_type = 12;          ///< CIE general sky 1..15
-  int sky_samples = 64;       ///< cosine-weighted directions per pane
+  int sky_samples = 64;       ///< cosine-weighted directions per pane of kSampleReferenceArea or more
+  bool texture = true;        ///< the glasses' own texture (GlassTexture: seeds, streaks, hammered surface,
+                              ///< thickness variation); off in draft
 
   /// "balanced" etc.; throws InputError for an unknown preset.
   static Fidelity preset_named(std::string_view name);
   /// Throws InputError naming the knob when one is out of range.
   void validate() const;
-  /// One line, e.g. "preset=balanced solar=spa spectral=16 shadow=16 sun=4 sky=cie(12) sky_samples=64".
+  /// One line, e.g. "preset=balanced solar=spa spectral=16 shadow=16 sun=4 sky=cie(12) sky_samples=64 texture=on".
   std::string to_string() const;
 };
 

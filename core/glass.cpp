@@ -9,8 +9,10 @@
 #include <toml++/toml.h>
 
 #include "core/data_path.h"
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/text.h"
+#include "core/toml_guard.h"
 
 namespace vitrail {
 
@@ -199,17 +201,10 @@ private:
 }  // namespace
 
 Glass parse_glass_toml(std::string_view toml_text, const std::string& source_name) {
-  toml::table doc;
-  try {
-    doc = toml::parse(toml_text, source_name);
-  } catch (const toml::parse_error& e) {
-    const auto& b = e.source().begin;
-    throw InputError(source_name + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) + ": " +
-                     std::string(e.description()));
-  }
+  const toml::table doc = parse_toml(toml_text, source_name);  // core/toml_guard.h
   const TomlReader r(source_name);
   r.check_keys(doc, "", {"name", "provenance", "thickness_mm", "ior", "cauchy_b_um2", "cauchy_c_um4",
-                         "scatter_exponent", "diffuse_fraction", "absorption", "flash"});
+                         "scatter_exponent", "diffuse_fraction", "absorption", "flash", "texture"});
   Glass g;
   g.id = std::filesystem::path(source_name).stem().string();
   g.name = r.text(doc, "name");
@@ -222,6 +217,27 @@ Glass parse_glass_toml(std::string_view toml_text, const std::string& source_nam
   g.scatter_exponent = r.number(doc, "", "scatter_exponent", 0, 1e6).value_or(g.scatter_exponent);
   g.diffuse_fraction = r.number(doc, "", "diffuse_fraction", 0, 1).value_or(g.diffuse_fraction);
   g.alpha_per_mm = r.absorption(r.sub_table(doc, "absorption", nullptr), "absorption.").tabulate();
+  if (const toml::node* tx = doc.get("texture")) {
+    if (!tx->as_table()) r.fail(tx, "texture", "expected a table");
+    const toml::table& tt = *tx->as_table();
+    r.check_keys(tt, "texture.", {"thickness_variation", "cell_mm", "hammer_rad", "streak_amplitude", "streak_length_mm",
+                                  "streak_width_mm", "seeds_per_dm2", "seed_radius_mm", "seed_contrast"});
+    GlassTexture& x = g.texture;
+    x.thickness_variation = r.number(tt, "texture.", "thickness_variation", 0, 0.5).value_or(x.thickness_variation);
+    x.cell_mm = r.number(tt, "texture.", "cell_mm", 1, 10000).value_or(x.cell_mm);
+    x.hammer_rad = r.number(tt, "texture.", "hammer_rad", 0, 0.2).value_or(x.hammer_rad);
+    x.streak_amplitude = r.number(tt, "texture.", "streak_amplitude", 0, 0.5).value_or(x.streak_amplitude);
+    x.streak_length_mm = r.number(tt, "texture.", "streak_length_mm", 1, 10000).value_or(x.streak_length_mm);
+    x.streak_width_mm = r.number(tt, "texture.", "streak_width_mm", 0.5, 10000).value_or(x.streak_width_mm);
+    x.seeds_per_dm2 = r.number(tt, "texture.", "seeds_per_dm2", 0, 400).value_or(x.seeds_per_dm2);
+    x.seed_radius_mm = r.number(tt, "texture.", "seed_radius_mm", 0.05, 5).value_or(x.seed_radius_mm);
+    x.seed_contrast = r.number(tt, "texture.", "seed_contrast", 0, 1).value_or(x.seed_contrast);
+    // A seed must fit in its lattice cell (docs/rendering.md): r ≤ cell / 4, cell = 100 mm / √(2 density).
+    if (x.seeds_per_dm2 > 0 && x.seed_radius_mm > 25.0 / std::sqrt(2 * x.seeds_per_dm2))
+      r.fail(tt.get("seed_radius_mm") ? tt.get("seed_radius_mm") : tt.get("seeds_per_dm2"), "texture.seed_radius_mm",
+             fmt(x.seed_radius_mm, 3) + " mm does not fit " + fmt(x.seeds_per_dm2, 3) +
+                 " seeds per dm² (at most 25 mm / √(2 · seeds_per_dm2))");
+  }
   if (const toml::node* f = doc.get("flash")) {
     if (!f->as_table()) r.fail(f, "flash", "expected a table");
     const toml::table& ft = *f->as_table();
@@ -290,8 +306,9 @@ double internal_transmittance(double t, double r) {
 Glass glass_from_transmittance_csv(const std::string& path, double thickness_mm, double ior) {
   if (!(thickness_mm > 0)) throw InputError(path + ": the thickness must be > 0 mm to recover α = −ln τ / d");
   if (!(ior > 1 && ior <= 3)) throw InputError(path + ": ior " + fmt(ior, 4) + " is outside (1, 3]");
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
+  CsvOptions options;
+  options.comment = '#';
+  CsvReader reader = CsvReader::open(path, "transmittance CSV", options);
   const std::vector<std::string> expected{"wavelength_nm", "transmittance"};
   int col_nm = -1, col_t = -1;
   std::size_t columns = 0;
@@ -301,32 +318,28 @@ Glass glass_from_transmittance_csv(const std::string& path, double thickness_mm,
   g.thickness_mm = thickness_mm;
   g.ior = ior;
   g.scatter_exponent = 200;
-  std::string line;
-  for (int line_no = 1; std::getline(in, line); ++line_no) {
-    const std::string_view text = trim(line);
-    if (text.empty() || text.front() == '#') continue;
-    const std::string where = path + ":" + std::to_string(line_no);
-    std::vector<std::string> fields;
-    std::stringstream ls{std::string(text)};
-    for (std::string f; std::getline(ls, f, ',');) fields.emplace_back(trim(f));
-    if (!text.empty() && text.back() == ',') fields.emplace_back();
+  std::vector<std::string> fields;
+  while (reader.next(fields)) {
+    const std::string where = reader.where();
     if (columns == 0) {
       columns = fields.size();
-      for (std::size_t c = 0; c < fields.size(); ++c) {
-        if (fields[c] == expected[0]) col_nm = static_cast<int>(c);
-        else if (fields[c] == expected[1]) col_t = static_cast<int>(c);
-        else throw InputError(where + ": column " + std::to_string(c + 1) + " '" + fields[c] + "': unknown column" +
-                              did_you_mean(fields[c], expected) + "; expected wavelength_nm,transmittance");
-      }
-      if (col_nm < 0 || col_t < 0) throw InputError(where + ": the header must name wavelength_nm and transmittance");
+      for (std::size_t c = 0; c < fields.size(); ++c)
+        if (fields[c] != expected[0] && fields[c] != expected[1])
+          throw InputError(where + ": column " + std::to_string(c + 1) + " '" + clip_for_message(fields[c]) + "': unknown column" +
+                           did_you_mean(fields[c], expected) + "; expected wavelength_nm,transmittance");
+      const CsvHeader header(fields, where);  // a duplicated column is an error
+      col_nm = static_cast<int>(header.require(expected[0]));
+      col_t = static_cast<int>(header.require(expected[1]));
       continue;
     }
     if (fields.size() != columns)
       throw InputError(where + ": expected " + std::to_string(columns) + " fields, found " + std::to_string(fields.size()));
     const auto nm = parse_double(fields[static_cast<std::size_t>(col_nm)]);
     const auto t = parse_double(fields[static_cast<std::size_t>(col_t)]);
-    if (!nm || *nm <= 0) throw InputError(where + ": column 'wavelength_nm': '" + fields[static_cast<std::size_t>(col_nm)] + "' is not a positive number");
-    if (!t) throw InputError(where + ": column 'transmittance': '" + fields[static_cast<std::size_t>(col_t)] + "' is not a number");
+    if (!nm || *nm <= 0 || *nm > 1e5)
+      throw InputError(where + ": column 'wavelength_nm': '" + clip_for_message(fields[static_cast<std::size_t>(col_nm)]) +
+                       "' is not a positive number of nm (at most 1e5)");
+    if (!t) throw InputError(where + ": column 'transmittance': '" + clip_for_message(fields[static_cast<std::size_t>(col_t)]) + "' is not a number");
     if (!g.alpha_per_mm.wavelength_nm.empty() && *nm <= g.alpha_per_mm.wavelength_nm.back())
       throw InputError(where + ": column 'wavelength_nm': wavelengths must increase");
     const std::string at = " at " + fmt(*nm, 1) + " nm";

@@ -49,6 +49,31 @@ struct FlashedLayer {
   double thickness_mm = 0;
 };
 
+/// The texture of a hand-made glass (a `[texture]` table of its TOML), all physical: what the glass
+/// is, not how it is drawn (docs/rendering.md "Glass texture" gives the per-pixel model). Machine-made
+/// float glass (scatter_exponent ≥ 1000) has none. Zero amplitudes switch a feature off.
+struct GlassTexture {
+  /// Thickness variation of blown glass: the glass is d (1 + a · noise) thick, noise ∈ [−1, 1] on a
+  /// lattice of `cell_mm` (the existing antique-glass thickness noise, per glass). a ∈ [0, 0.5].
+  double thickness_variation = 0;
+  double cell_mm = 125;            ///< thickness-noise cell, mm (1000/cell = AntiqueDetail::cells_per_metre)
+  /// Hammered / rolled surface: the exit direction tilts by up to this many radians (surface slope
+  /// noise at a quarter of `cell_mm`), moving the lobe's highlight across the pane. [0, 0.2]
+  double hammer_rad = 0;
+  /// Streaks and cords: an anisotropic thickness variation, relative amplitude [0, 0.5], cells of
+  /// streak_length_mm along the cord and streak_width_mm across it; the direction is random per pane
+  /// (each piece is cut from the sheet at its own angle).
+  double streak_amplitude = 0;
+  double streak_length_mm = 80;
+  double streak_width_mm = 4;
+  /// Seeds (small gas bubbles): mean number per dm², the largest radius (mm; radii are uniform in
+  /// [r/2, r]) and the contrast c ∈ [0, 1] of the scattering spot (dark core 1 − c, bright halo).
+  double seeds_per_dm2 = 0;
+  double seed_radius_mm = 0.8;
+  double seed_contrast = 0.5;
+  bool any() const { return thickness_variation > 0 || hammer_rad > 0 || streak_amplitude > 0 || seeds_per_dm2 > 0; }
+};
+
 struct Glass {
   std::string id;            ///< library key (file stem), e.g. "cobalt-blue"
   std::string name;          ///< display name
@@ -61,6 +86,7 @@ struct Glass {
   std::optional<FlashedLayer> flash;
   double scatter_exponent = 200;  ///< n of the forward lobe (V·L')ⁿ; larger is a smoother surface
   double diffuse_fraction = 0.1;  ///< full model: share of the transmitted light scattered Lambertian
+  GlassTexture texture;           ///< seeds, streaks, hammered surface, thickness variation (none by default)
 
   /// n(λ); InputError-free: validate() has checked the result stays in (1, 3].
   double ior_at(double nm) const;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
 
@@ -89,6 +90,15 @@ void AntiqueDetail::validate() const {
     throw InputError("noise frequency " + std::to_string(cells_per_metre) + " per metre is outside (0, 1000]");
 }
 
+GlassTexture effective_texture(const Glass& glass, bool texture_on, const AntiqueDetail& detail) {
+  if (!(glass.scatter_exponent < kFloatGlassExponent)) return {};  // float glass is flat
+  GlassTexture t = texture_on ? glass.texture : GlassTexture{};
+  if (detail.thickness_variation > 0 || detail.ripple_rad > 0) t.cell_mm = 1000.0 / detail.cells_per_metre;
+  if (detail.thickness_variation > 0) t.thickness_variation = detail.thickness_variation;
+  if (detail.ripple_rad > 0) t.hammer_rad = detail.ripple_rad;
+  return t;
+}
+
 RenderFeatures render_features(const Scene& scene, const AntiqueDetail& detail) {
   RenderFeatures f;
   f.sky = scene.fidelity.sky != SkyModel::off;
@@ -96,6 +106,15 @@ RenderFeatures render_features(const Scene& scene, const AntiqueDetail& detail) 
   f.lobe = true;
   f.thickness_noise = detail.thickness_variation > 0;
   f.ripple = detail.ripple_rad > 0;
+  std::map<std::string, bool> seen;
+  for (const Pane& pane : scene.panes) {
+    if (!seen.try_emplace(pane.glass, true).second) continue;
+    const GlassTexture t = effective_texture(find_glass(pane.glass), scene.fidelity.texture, detail);
+    f.thickness_noise = f.thickness_noise || t.thickness_variation > 0 || t.streak_amplitude > 0;
+    f.ripple = f.ripple || t.hammer_rad > 0;
+    f.streaks = f.streaks || t.streak_amplitude > 0;
+    f.seeds = f.seeds || (t.seeds_per_dm2 > 0 && t.seed_contrast > 0);
+  }
   f.interior = scene.interior.has_value();
   return f;
 }
@@ -107,7 +126,17 @@ std::string shader_defines(const RenderFeatures& f) {
   if (f.lobe) s += "#define VITRAIL_LOBE 1\n";
   if (f.thickness_noise) s += "#define VITRAIL_THICKNESS_NOISE 1\n";
   if (f.ripple) s += "#define VITRAIL_RIPPLE 1\n";
+  if (f.streaks) s += "#define VITRAIL_STREAKS 1\n";
+  if (f.seeds) s += "#define VITRAIL_SEEDS 1\n";
   return s;
+}
+
+std::string glass_shader_constants() {
+  char line[160];
+  std::snprintf(line, sizeof line,
+                "#define VITRAIL_LEAD_PROFILE_DEPTH %.9g\n#define VITRAIL_STREAK_STREAM %uu\n#define VITRAIL_SEED_STREAM %uu\n",
+                kLeadProfileDepth, static_cast<unsigned>(kStreakStream), static_cast<unsigned>(kSeedStream));
+  return line;
 }
 
 SceneOptics::SceneOptics(const Scene& scene, const WavelengthGrid& grid, OpticsModel model, const AntiqueDetail& detail)
@@ -121,13 +150,14 @@ SceneOptics::SceneOptics(const Scene& scene, const WavelengthGrid& grid, OpticsM
       const Glass& g = find_glass(pane.glass);
       GlassData d;
       d.glass = project_glass(g, grid_);
-      const bool antique = g.scatter_exponent < kFloatGlassExponent;
-      d.thickness_amplitude = antique ? detail_.thickness_variation : 0.0;
-      d.ripple = antique ? detail_.ripple_rad : 0.0;
+      d.texture = effective_texture(g, scene.fidelity.texture, detail_);
+      d.thickness_amplitude = d.texture.thickness_variation;
+      d.ripple = d.texture.hammer_rad;
+      d.fit_amplitude = std::min(0.9, d.texture.thickness_variation + d.texture.streak_amplitude);
       d.hemispherical[0] = hemispherical(d.glass, model_);
-      if (d.thickness_amplitude > 0) {
-        d.hemispherical[1] = hemispherical(scaled(d.glass, 1 - d.thickness_amplitude), model_);
-        d.hemispherical[2] = hemispherical(scaled(d.glass, 1 + d.thickness_amplitude), model_);
+      if (d.fit_amplitude > 0) {
+        d.hemispherical[1] = hemispherical(scaled(d.glass, 1 - d.fit_amplitude), model_);
+        d.hemispherical[2] = hemispherical(scaled(d.glass, 1 + d.fit_amplitude), model_);
       }
       glasses_.push_back(std::move(d));
     }
@@ -207,6 +237,16 @@ FrameLighting frame_lighting(const SceneOptics& optics, const Daylight& daylight
     }
   }
 
+  // The ground's light (docs/daylight.md "Ground"): ρ(λ) times the beam on the ground, E_dn(λ) sin h,
+  // and times the sky's horizontal irradiance; each pane takes its ground_sun and ground_sky shares.
+  std::vector<double> ground_beam(n, 0.0), ground_sky(n, 0.0);
+  const SampledSpectrum& albedo = scene.site.albedo;
+  const auto rho = grid.project([&](double nm) { return albedo.at(nm); });
+  for (std::size_t i = 0; i < n; ++i) {
+    ground_beam[i] = rho[i] * direct[i] * std::max(0.0, daylight.sun.z);
+    if (sky_y > 0) ground_sky[i] = rho[i] * sky[i] * daylight.diffuse_horizontal_lux / (kMaxLuminousEfficacy * sky_y);
+  }
+
   if (scene.interior) {
     out.interior.emplace();
     out.interior->sun = daylight.sun;
@@ -225,14 +265,32 @@ FrameLighting frame_lighting(const SceneOptics& optics, const Daylight& daylight
     s.exponent = static_cast<float>(g.glass.scatter_exponent);
     s.thickness_amplitude = static_cast<float>(g.thickness_amplitude);
     s.ripple_amplitude = static_cast<float>(g.ripple);
-    s.noise_frequency = static_cast<float>(optics.detail().cells_per_metre);
+    s.noise_frequency = static_cast<float>(1000.0 / g.texture.cell_mm);
+    if (g.texture.streak_amplitude > 0) {
+      // Each piece is cut from the sheet at its own angle: the cords' direction is a hash of the pane.
+      const double angle = kPi * 0.5 * (lattice(static_cast<std::int32_t>(p), 0, 0x5eedu) + 1.0);
+      const double along = 1000.0 / g.texture.streak_length_mm, across = 1000.0 / g.texture.streak_width_mm;
+      const double c = std::cos(angle), sn = std::sin(angle);
+      s.streak_axes[0] = static_cast<float>(along * c);
+      s.streak_axes[1] = static_cast<float>(along * sn);
+      s.streak_axes[2] = static_cast<float>(-across * sn);
+      s.streak_axes[3] = static_cast<float>(across * c);
+      s.streak_amplitude = static_cast<float>(g.texture.streak_amplitude);
+    }
+    if (g.texture.seeds_per_dm2 > 0 && g.texture.seed_contrast > 0) {
+      // One candidate per cell, present with probability 1/2: cells of 1/√(2 ρ), ρ seeds per m².
+      const double cells = std::sqrt(2 * g.texture.seeds_per_dm2 * 100.0);
+      s.seed_cells = static_cast<float>(cells);
+      s.seed_radius = static_cast<float>(std::min(0.25, g.texture.seed_radius_mm * 1e-3 * cells));
+      s.seed_contrast = static_cast<float>(g.texture.seed_contrast);
+    }
 
     // Direct sun: E T s, with the view weights of view_factor() split into its two terms.
     const double cos_i = std::min(1.0, glm::dot(window.frame.n, daylight.sun));
     const double sunlit = std::clamp(vis.sunlit_fraction, 0.0, 1.0);
     const bool facing = sun_up && cos_i > 0;
     const bool lit = facing && sunlit > 0;
-    const double a = g.thickness_amplitude;
+    const double a = g.fit_amplitude;
     Xyz direct_xyz, direct_thin, direct_thick;
     double weight_sum = 0;
     const Incidence in = facing ? Incidence::from_cosine(cos_i) : Incidence::from_cosine(1.0);
@@ -259,13 +317,22 @@ FrameLighting frame_lighting(const SceneOptics& optics, const Daylight& daylight
       store(s.direct, direct_xyz);
     }
 
-    // Sky: E_sky(λ) T_h(λ), leaving Lambertian (full: /π).
+    // Sky and ground: (E_sky(λ) + E_ground(λ)) T_h(λ), leaving Lambertian (full: /π). The ground's
+    // spectrum is scaled so that 683 ∫ȳ E_ground = vis.ground_illuminance_lux, as the sky's is.
     Xyz sky_xyz, sky_thin, sky_thick;
     const double sky_lux = sky_on ? std::max(0.0, vis.sky_illuminance_lux) : 0.0;
-    if (sky_lux > 0 && std::isfinite(sky_lux)) {
-      const double scale = sky_lux / (kMaxLuminousEfficacy * sky_y) / (model == OpticsModel::full ? kPi : 1.0);
+    const double ground_lux = std::isfinite(vis.ground_illuminance_lux) ? std::max(0.0, vis.ground_illuminance_lux) : 0.0;
+    std::vector<double> ground(n, 0.0);
+    if (ground_lux > 0) {
+      for (std::size_t i = 0; i < n; ++i) ground[i] = vis.ground_sun * ground_beam[i] + vis.ground_sky * ground_sky[i];
+      const double y = grid.to_xyz(ground).y;
+      for (double& v : ground) v = y > 0 ? v * ground_lux / (kMaxLuminousEfficacy * y) : 0.0;
+    }
+    if ((sky_lux > 0 && std::isfinite(sky_lux)) || ground_lux > 0) {
+      const double k = std::isfinite(sky_lux) && sky_y > 0 ? sky_lux / (kMaxLuminousEfficacy * sky_y) : 0.0;
+      const double scale = 1.0 / (model == OpticsModel::full ? kPi : 1.0);
       const auto through = [&](const std::vector<double>& th) {
-        for (std::size_t i = 0; i < n; ++i) light[i] = sky[i] * th[i];
+        for (std::size_t i = 0; i < n; ++i) light[i] = (k * sky[i] + ground[i]) * th[i];
         return scale * grid.to_xyz(light);
       };
       sky_xyz = through(g.hemispherical[0]);
@@ -285,7 +352,10 @@ FrameLighting frame_lighting(const SceneOptics& optics, const Daylight& daylight
       s.tau[2] = tau_fit(thin.z, thick.z, a);
     }
   }
-  if (interior) interior_totals(scene, visibility, *interior);
+  if (interior) {
+    interior_totals(scene, visibility, *interior);
+    out.lead = (kLeadReflectance / kPi) * interior->interreflected;
+  }
   return out;
 }
 
@@ -311,16 +381,64 @@ double value_noise(glm::dvec2 p, std::uint32_t seed) {
 }
 
 PaneDetail pane_detail(const PaneShading& s, int pane, glm::dvec2 uv, const RenderFeatures& features) {
+  return pane_detail(s, pane, uv, UvFootprint{}, features);
+}
+
+PaneDetail pane_detail(const PaneShading& s, int pane, glm::dvec2 uv, const UvFootprint& fp, const RenderFeatures& features) {
   VITRAIL_CHECK(pane >= 0);
   PaneDetail d;
   const double freq = s.noise_frequency;
   const std::uint32_t seed = 4u * static_cast<std::uint32_t>(pane);
-  if (features.thickness_noise) d.thickness_factor = 1.0 + double{s.thickness_amplitude} * value_noise(uv * freq, seed);
+  // The pixel's extent on the glass, metres: the larger of its two steps.
+  const double omega = std::max(glm::length(fp.dx), glm::length(fp.dy));
+  if (features.thickness_noise) {
+    d.thickness_factor = 1.0 + double{s.thickness_amplitude} * value_noise(uv * freq, seed);
+    if (features.streaks) {
+      const glm::dvec2 a{s.streak_axes[0], s.streak_axes[1]}, b{s.streak_axes[2], s.streak_axes[3]};
+      const double band = glm::length(b) * omega;
+      const double fade_out = 1.0 / (1.0 + band * band);
+      d.thickness_factor += double{s.streak_amplitude} * fade_out *
+                            value_noise({glm::dot(uv, a), glm::dot(uv, b)}, seed + kStreakStream);
+    }
+  }
   if (features.ripple) {
     const glm::dvec2 q = uv * (freq * kRippleOctave);
     d.ripple = {value_noise(q, seed + 1), value_noise(q, seed + 2), value_noise(q, seed + 3)};
   }
+  if (features.seeds && s.seed_cells > 0) {
+    const glm::dvec2 q = uv * double{s.seed_cells};
+    const double fx = std::floor(q.x), fy = std::floor(q.y);
+    const auto ix = static_cast<std::int32_t>(fx), iy = static_cast<std::int32_t>(fy);
+    const std::uint32_t k = seed + kSeedStream;
+    if (lattice(ix, iy, k) < 0) {  // a seed in this cell
+      const double rho = s.seed_radius;
+      const double radius = rho * (0.75 + 0.25 * lattice(ix, iy, k + 1));
+      const glm::dvec2 centre{fx + 0.5 + (0.5 - rho) * lattice(ix, iy, k + 2), fy + 0.5 + (0.5 - rho) * lattice(ix, iy, k + 3)};
+      const glm::dvec2 e = q - centre;
+      const double t2 = glm::dot(e, e) / (radius * radius);
+      if (t2 < 1) {
+        const double spread = double{s.seed_cells} * omega / radius;
+        d.seed = 1.0 + double{s.seed_contrast} / (1.0 + spread * spread) * ((3 * t2 - 1) * (1 - t2));
+      }
+    }
+  }
   return d;
+}
+
+double came_coverage(double d, double r, double w) {
+  if (!(r > 0)) return 0.0;
+  w = std::max(w, 1e-9);
+  return std::clamp((std::min(d + r, 0.5 * w) - std::max(d - r, -0.5 * w)) / w, 0.0, 1.0);
+}
+
+double lead_profile(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  return 1.0 - kLeadProfileDepth * s * s;
+}
+
+Xyz with_lead(const Xyz& glass, const Xyz& lead, double coverage, double s) {
+  const double k = coverage * lead_profile(s), g = 1.0 - coverage;
+  return {g * glass.x + k * lead.x, g * glass.y + k * lead.y, g * glass.z + k * lead.z};
 }
 
 double lobe_power(double x, double exponent) {
@@ -349,6 +467,8 @@ Xyz shade_pixel(const PaneShading& s, glm::dvec3 lprime, glm::dvec3 view_dir, co
     for (int c = 0; c < 3; ++c) g[c] = std::exp(-double{s.tau[c]} * (detail.thickness_factor - 1.0));
   const double sky[3] = {features.sky ? double{s.sky[0]} : 0.0, features.sky ? double{s.sky[1]} : 0.0,
                          features.sky ? double{s.sky[2]} : 0.0};
+  if (features.seeds)
+    for (double& c : g) c *= detail.seed;
   return {g[0] * (double{s.direct[0]} * k + sky[0]), g[1] * (double{s.direct[1]} * k + sky[1]),
           g[2] * (double{s.direct[2]} * k + sky[2])};
 }

@@ -22,7 +22,8 @@
 //   x  = |V − L″|²/2  (= 1 − V·L″, with relative precision near the lobe's peak)
 //   h  = lobe ? lobe_power(x, S.exponent) : 0           (= max(0, V·L″)^n)
 //   g  = thickness ? exp(−S.tau · (f − 1)) : 1                         (per X, Y, Z channel)
-//   XYZ = g · (S.direct · (S.diffuse_weight + S.lobe_weight · h) + (sky ? S.sky : 0))
+//   XYZ = M · g · (S.direct · (S.diffuse_weight + S.lobe_weight · h) + (sky ? S.sky : 0))
+//   with cames: XYZ = (1 − c) XYZ + c · p(d/r) · lead   (c = came_coverage(), p = lead_profile())
 //   pixel = xyz_to_linear_srgb(XYZ),   luminance = 683 · XYZ.y
 #include <cstdint>
 #include <optional>
@@ -34,6 +35,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/daylight.h"
+#include "core/glass.h"
 #include "core/occlusion.h"
 #include "core/optics.h"
 #include "core/scene.h"
@@ -42,9 +44,9 @@
 
 namespace vitrail {
 
-/// Everything a pixel of one pane needs, for one frame. Plain floats, 16 of them, laid out exactly as
-/// the GLSL `struct PaneShading { vec4 direct_diffuse; vec4 sky_lobe; vec4 tau_exponent; vec4 detail; }`
-/// in a std430 SSBO (stride 64 bytes); the byte offsets are in the comments.
+/// Everything a pixel of one pane needs, for one frame. Plain floats, 24 of them, laid out exactly as
+/// the GLSL `struct PaneShading { vec4 direct_diffuse; vec4 sky_lobe; vec4 tau_exponent; vec4 detail;
+/// vec4 streak_axes; vec4 texture; }` in a std430 SSBO (stride 96 bytes); the byte offsets are in the comments.
 struct PaneShading {
   /// s · XYZ of E(λ) T(λ, θi), E the direct-normal spectral irradiance and s the sunlit fraction,
   /// W m⁻² (times the view weight below, in 1/sr, it is a radiance). Zero unless the sun is up and in
@@ -71,8 +73,19 @@ struct PaneShading {
   float ripple_amplitude = 0;
   /// Lattice cells per metre of the thickness noise (the ripple uses kRippleOctave times as many). Offset 60.
   float noise_frequency = 0;
+  /// Streaks: the noise argument is (uv · A, uv · B), A = (streak_axes[0], [1]) along the cord in cells
+  /// per metre, B = (streak_axes[2], [3]) across it. Offset 64.
+  float streak_axes[4] = {0, 0, 0, 0};
+  /// Relative thickness amplitude of the streaks (added to f). Offset 80.
+  float streak_amplitude = 0;
+  /// Seeds: lattice cells per metre S (one candidate seed per cell, present with probability 1/2). Offset 84.
+  float seed_cells = 0;
+  /// Largest seed radius in cells (≤ 1/4, so that a seed lies inside its cell). Offset 88.
+  float seed_radius = 0;
+  /// Seed contrast c: the core transmits 1 − c, the halo up to 1 + c/3, the mean over the seed 1. Offset 92.
+  float seed_contrast = 0;
 };
-static_assert(sizeof(PaneShading) == 64, "PaneShading must match the std430 layout of glass.frag");
+static_assert(sizeof(PaneShading) == 96, "PaneShading must match the std430 layout of glass.frag");
 
 /// The ripple noise runs this many times finer than the thickness noise.
 inline constexpr double kRippleOctave = 4.0;
@@ -88,6 +101,33 @@ struct AntiqueDetail {
   void validate() const;
 };
 
+/// The texture a glass shows in a scene: its own GlassTexture when the scene's fidelity has `texture`
+/// on, with AntiqueDetail's non-zero amplitudes (FrameOptions::detail, the tests' knob) replacing the
+/// thickness variation (and its cell) and the hammered tilt; none for float glass (scatter_exponent ≥ 1000).
+GlassTexture effective_texture(const Glass& glass, bool texture_on, const AntiqueDetail& detail);
+
+/// Lead seen from inside is lit by the room only: radiance (kLeadReflectance/π) E_room, E_room the
+/// interior's interreflected irradiance (InteriorLighting::interreflected; 0 without an interior).
+inline constexpr double kLeadReflectance = 0.10;
+/// The rounded face of the came: its radiance falls to 1 − kLeadProfileDepth of the centre's at the
+/// came's edges (s = distance from the border / half width, p(s) = 1 − kLeadProfileDepth s²).
+inline constexpr double kLeadProfileDepth = 0.35;
+/// The lead's share of a pixel: the came is the strip of half width r about the pane border, d ≥ 0 the
+/// distance of the pixel centre from the border, w the pixel's extent across the border (the
+/// border-normal footprint |g · ∂uv/∂x| + |g · ∂uv/∂y|): the box filter of the strip,
+///   coverage = clamp((min(d + r, w/2) − max(d − r, −w/2)) / w, 0, 1),
+/// 1 inside a wide came, 2r/w on the centre line of a came narrower than a pixel (so a far came still
+/// darkens by the area it covers), 0 beyond r + w/2. 0 when r ≤ 0.
+double came_coverage(double d, double r, double w);
+/// p(s) of kLeadProfileDepth, s clamped to [0, 1].
+double lead_profile(double s);
+
+/// The window-local (u, v) metres one pixel step spans at a point of a window plane: dx for one pixel
+/// to the right, dy for one pixel down (window_geometry.h uv_footprint()).
+struct UvFootprint {
+  glm::dvec2 dx{0}, dy{0};
+};
+
 /// Shader features; each is a `#define` of the GLSL variant (shader_defines()) and a switch of the CPU
 /// renderer, so both compute the same image.
 struct RenderFeatures {
@@ -96,16 +136,22 @@ struct RenderFeatures {
                                  ///< when on, and the shader cuts the joints to their disks
   bool lobe = true;              ///< VITRAIL_LOBE: the view-dependent lobe
   bool thickness_noise = false;  ///< VITRAIL_THICKNESS_NOISE
-  bool ripple = false;           ///< VITRAIL_RIPPLE
+  bool ripple = false;           ///< VITRAIL_RIPPLE (the hammered surface)
+  bool streaks = false;          ///< VITRAIL_STREAKS: streaks and cords (with VITRAIL_THICKNESS_NOISE)
+  bool seeds = false;            ///< VITRAIL_SEEDS: seeds and bubbles
   bool interior = false;         ///< the lit interior (GPU: gpu/interior_pass.h; the CPU renderer draws
                                  ///< windows only and ignores it, docs/interior.md)
 };
 /// Only what the scene uses: no sky term when its fidelity turns the sky off, no cames when every window's
-/// came width is 0, noise features only for non-zero amplitudes, the interior only when the scene has one.
+/// came width is 0, texture features only for non-zero amplitudes of the effective_texture() of a glass
+/// in the scene, the interior only when the scene has one.
 /// The lobe is on (a caller may turn it off).
 RenderFeatures render_features(const Scene& scene, const AntiqueDetail& detail);
 /// "#define VITRAIL_SKY 1\n..." for the features that are on, one line each, to insert after #version.
 std::string shader_defines(const RenderFeatures& features);
+/// The constants glass.frag shares with this header, as #defines (VITRAIL_LEAD_PROFILE_DEPTH,
+/// VITRAIL_STREAK_STREAM, VITRAIL_SEED_STREAM), inserted after shader_defines(): one source of truth.
+std::string glass_shader_constants();
 
 /// Per scene, per glass: what does not change from frame to frame (the glass on the grid and its
 /// hemispherical transmittance). The scene must outlive this.
@@ -125,11 +171,12 @@ public:
     return glasses_[pane_glass_[pane]].hemispherical[0];
   }
 
-  /// One glass of the scene with its detail amplitudes and T_h at the thickness factors 1, 1 − a, 1 + a
-  /// (the last two only when a > 0).
+  /// One glass of the scene with its texture and T_h at the thickness factors 1, 1 − a_fit, 1 + a_fit
+  /// (the last two only when a_fit > 0), a_fit = thickness_variation + streak_amplitude.
   struct GlassData {
     PaneGlass glass;
-    double thickness_amplitude = 0, ripple = 0;
+    GlassTexture texture;  ///< effective_texture()
+    double thickness_amplitude = 0, ripple = 0, fit_amplitude = 0;
     std::vector<double> hemispherical[3];
   };
   const GlassData& glass_data(std::size_t pane) const { return glasses_[pane_glass_[pane]]; }
@@ -149,6 +196,7 @@ struct Daylight {
   SampledSpectrum direct_normal; ///< direct-normal spectral irradiance, W m⁻² nm⁻¹ (ignored when the sun is down)
   SampledSpectrum sky_shape;     ///< the sky's spectral shape, any scale (SPCTRAL2 diffuse horizontal); empty or
                                  ///< zero: CIE D65 is used for a sky that is lit anyway (e.g. measured lux at dusk)
+  double diffuse_horizontal_lux = 0;  ///< D_v: sets the sky's share of the ground light (PaneVisibility::ground_sky)
 };
 /// SPCTRAL2 direct-normal and diffuse-horizontal spectra for the sun at `sun` (zenith, Earth-sun distance).
 Daylight clear_sky_daylight(const SolarPosition& sun, const Atmosphere& atmosphere = {});
@@ -179,6 +227,8 @@ struct InteriorLighting {
 
 struct FrameLighting {
   glm::dvec3 lprime{0, 0, -1};      ///< L′ = −sun: the direction transmitted sunlight travels (a uniform)
+  Xyz lead;                         ///< the came's radiance at its centre line, XYZ W m⁻² sr⁻¹ (a uniform):
+                                    ///< (kLeadReflectance/π) E_room, 0 without an interior
   std::vector<PaneShading> panes;   ///< one per Scene::panes entry, in order (the SSBO contents)
   std::optional<InteriorLighting> interior;  ///< present when the scene has an interior
 };
@@ -207,9 +257,21 @@ double value_noise(glm::dvec2 p, std::uint32_t seed);
 struct PaneDetail {
   double thickness_factor = 1;  ///< f: the glass is f × its nominal thickness here
   glm::dvec3 ripple{0};         ///< w in [−1, 1]³: the exit direction tilts by ripple_amplitude · w
+  double seed = 1;              ///< M: the seed's redistribution of the transmitted light (1 off seeds)
 };
-/// Detail of pane `pane` at window-local (u, v) metres: f = 1 + a · noise(uv · F, 4·pane), w_k =
-/// noise(uv · 4F, 4·pane + k), k = 1..3 (F = noise_frequency). Features that are off give f = 1, w = 0.
+/// Hash streams of the noise: thickness 4·pane, ripple 4·pane + 1..3, streaks 4·pane + kStreakStream,
+/// seeds 4·pane + kSeedStream + 0..3 (uint arithmetic, wrapping, as in GLSL).
+inline constexpr std::uint32_t kStreakStream = 0x40000000u;
+inline constexpr std::uint32_t kSeedStream = 0x80000000u;
+/// Detail of pane `pane` at window-local (u, v) metres seen through a pixel of footprint `fp`
+/// (docs/rendering.md "Glass texture"):
+///   f = 1 + a · noise(uv · F, 4·pane) + a_s · φ_s · noise((uv·A, uv·B), 4·pane + kStreakStream),
+///       φ_s = 1 / (1 + (|B| ω)²), ω = max(|fp.dx|, |fp.dy|) (the streaks fade where a pixel spans a cord);
+///   w_k = noise(uv · 4F, 4·pane + k), k = 1..3 (F = noise_frequency);
+///   M = 1 + c · φ · b(t) inside a seed, b(t) = (3t² − 1)(1 − t²), t the distance from its centre over
+///       its radius R (cells), φ = 1 / (1 + (S ω / R)²); 1 elsewhere.
+/// Features that are off give f = 1, w = 0, M = 1. The footprint-free overload uses ω = 0.
+PaneDetail pane_detail(const PaneShading& s, int pane, glm::dvec2 uv, const UvFootprint& fp, const RenderFeatures& features);
 PaneDetail pane_detail(const PaneShading& s, int pane, glm::dvec2 uv, const RenderFeatures& features);
 
 /// Below this x, lobe_power() takes ln(1 − x) from its Taylor polynomial.
@@ -221,10 +283,14 @@ inline constexpr double kLobeSeriesLimit = 0.05;
 double lobe_power(double x, double exponent);
 /// The scalar that multiplies `direct`: diffuse_weight + lobe_weight · h, h = lobe_power(x, exponent) (1/sr).
 double pixel_radiance_scale(const PaneShading& s, double x, const RenderFeatures& features);
-/// The pixel's XYZ radiance (W m⁻² sr⁻¹), the formula of this header's comment, in double; the pixel is
+/// The pixel's XYZ radiance (W m⁻² sr⁻¹), the formula of this header's comment (times detail.seed), in double; the pixel is
 /// xyz_to_linear_srgb() of it and its luminance 683 × Y. `view_dir` is the unit vector from the surface
 /// point toward the eye; `lprime` FrameLighting::lprime.
 Xyz shade_pixel(const PaneShading& s, glm::dvec3 lprime, glm::dvec3 view_dir, const PaneDetail& detail,
                 const RenderFeatures& features);
+
+/// The pixel with its lead: (1 − c) glass + c · lead_profile(s) · lead, c = coverage (came_coverage()),
+/// s = distance from the border / half came width.
+Xyz with_lead(const Xyz& glass, const Xyz& lead, double coverage, double s);
 
 }  // namespace vitrail

@@ -51,6 +51,25 @@ SceneTracer::SceneTracer(const Scene& scene, bool cames) : scene_(scene) {
   }
 }
 
+double border_distance(const Polygon& polygon, glm::dvec2 q, glm::dvec2& gradient) {
+  const std::size_t n = polygon.size();
+  double best2 = std::numeric_limits<double>::infinity();
+  gradient = {0, 0};
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec2 a = polygon[i], b = polygon[(i + 1) % n];
+    const glm::dvec2 ab = b - a, aq = q - a;
+    const double len2 = glm::dot(ab, ab);
+    const double h = len2 > 0 ? std::clamp(glm::dot(aq, ab) / len2, 0.0, 1.0) : 0.0;
+    const glm::dvec2 e = aq - h * ab;
+    const double d2 = glm::dot(e, e);
+    if (d2 < best2) {
+      best2 = d2;
+      gradient = d2 > 0 ? e / std::sqrt(d2) : (len2 > 0 ? glm::dvec2{-ab.y, ab.x} / std::sqrt(len2) : glm::dvec2{1, 0});
+    }
+  }
+  return std::sqrt(best2);
+}
+
 SurfaceHit SceneTracer::trace(const CameraModel& camera, glm::dvec3 dir) const {
   SurfaceHit best;
   const double depth_per_t = glm::dot(dir, camera.forward);
@@ -64,27 +83,29 @@ SurfaceHit SceneTracer::trace(const CameraModel& camera, glm::dvec3 dir) const {
     const glm::dvec3 p = camera.position + t * dir;
     const glm::dvec2 uv{glm::dot(p - w.center, w.frame.u), glm::dot(p - w.center, w.frame.v)};
     const double r = wd.half_came;
-    std::int32_t surface = kEnclosureSurface;
-    if (r > 0) {
+    SurfaceHit hit{kEnclosureSurface, t, p, uv};
+    for (const PaneBox& b : wd.panes) {
+      if (uv.x < b.lo.x || uv.y < b.lo.y || uv.x > b.hi.x || uv.y > b.hi.y) continue;
+      const Polygon& poly = scene_.panes[b.pane].polygon;
+      if (contains(poly, uv)) {
+        hit.pane = static_cast<std::int32_t>(b.pane);
+        hit.border_distance = border_distance(poly, uv, hit.border_normal);
+        hit.surface = r > 0 && hit.border_distance < r ? kCameSurface : hit.pane;
+        break;
+      }
+    }
+    if (hit.pane < 0 && r > 0) {  // off the glass: the lead lapping onto the wall
       for (const PaneBox& b : wd.panes) {
         if (uv.x < b.lo.x - r || uv.y < b.lo.y - r || uv.x > b.hi.x + r || uv.y > b.hi.y + r) continue;
         if (distance_to_border(scene_.panes[b.pane].polygon, uv) < r) {
-          surface = kCameSurface;
+          hit.surface = kCameSurface;
           break;
         }
       }
     }
-    if (surface == kEnclosureSurface) {
-      for (const PaneBox& b : wd.panes) {
-        if (uv.x < b.lo.x || uv.y < b.lo.y || uv.x > b.hi.x || uv.y > b.hi.y) continue;
-        if (contains(scene_.panes[b.pane].polygon, uv)) {
-          surface = static_cast<std::int32_t>(b.pane);
-          break;
-        }
-      }
-    }
-    if (surface == kEnclosureSurface) continue;  // the plane, but no glass or lead there
-    best = {surface, t, p, uv};
+    if (hit.surface == kEnclosureSurface) continue;  // the plane, but no glass or lead there
+    hit.window = static_cast<std::int32_t>(&wd - windows_.data());
+    best = hit;
   }
   return best;
 }
@@ -101,6 +122,9 @@ RenderedFrame render_cpu(const Scene& scene, const CameraModel& camera, const Fr
   f.surface.assign(n, kEnclosureSurface);
   f.sunlit.assign(n, 0.f);
   const SceneTracer tracer(scene, features.cames);
+  const PixelSteps steps = pixel_steps(camera);
+  // The lead is evaluated in float-rounded inputs as the GPU gets them (its uniform is a vec3).
+  const Xyz lead{static_cast<float>(lighting.lead.x), static_cast<float>(lighting.lead.y), static_cast<float>(lighting.lead.z)};
   parallel_for(static_cast<std::size_t>(f.height), [&](std::size_t row) {
     const int j = static_cast<int>(row);
     for (int i = 0; i < f.width; ++i) {
@@ -108,16 +132,29 @@ RenderedFrame render_cpu(const Scene& scene, const CameraModel& camera, const Fr
       const SurfaceHit hit = tracer.trace(camera, dir);
       const std::size_t k = f.index(i, j);
       f.surface[k] = hit.surface;
-      if (hit.surface < 0) continue;  // lead and the enclosure are black
-      const PaneShading& s = lighting.panes[static_cast<std::size_t>(hit.surface)];
-      const PaneDetail detail = pane_detail(s, hit.surface, hit.uv, features);
-      const Xyz xyz = shade_pixel(s, lighting.lprime, -dir, detail, features);
+      if (hit.surface == kEnclosureSurface) continue;  // the dark enclosure
+      Xyz xyz;
+      if (hit.pane < 0) {
+        xyz = with_lead({}, lead, 1.0, 1.0);  // the lead lapping onto the wall: lead_profile(1) · lead
+      } else {
+        const PaneShading& s = lighting.panes[static_cast<std::size_t>(hit.pane)];
+        const Window& w = scene.windows[static_cast<std::size_t>(hit.window)];
+        const UvFootprint fp = uv_footprint(camera, steps, w.frame, hit.point);
+        const PaneDetail detail = pane_detail(s, hit.pane, hit.uv, fp, features);
+        xyz = shade_pixel(s, lighting.lprime, -dir, detail, features);
+        const double r = features.cames ? std::max(0.0, w.came_width_mm / 2000.0) : 0.0;
+        if (r > 0) {
+          const double width = std::abs(glm::dot(hit.border_normal, fp.dx)) + std::abs(glm::dot(hit.border_normal, fp.dy));
+          const double c = came_coverage(hit.border_distance, r, width);
+          if (c > 0) xyz = with_lead(xyz, lead, c, hit.border_distance / r);
+        }
+        if (hit.surface >= 0) f.sunlit[k] = s.sunlit;
+      }
       const Rgb c = xyz_to_linear_srgb(xyz);
       f.rgb[3 * k] = static_cast<float>(c.r);
       f.rgb[3 * k + 1] = static_cast<float>(c.g);
       f.rgb[3 * k + 2] = static_cast<float>(c.b);
       f.luminance[k] = static_cast<float>(kMaxLuminousEfficacy * xyz.y);
-      f.sunlit[k] = s.sunlit;
     }
   });
   mark_edges(f);

@@ -40,9 +40,22 @@ struct SurfaceHit {
   double t = std::numeric_limits<double>::infinity();  ///< ray parameter (unit direction: metres)
   glm::dvec3 point{0};                                 ///< world
   glm::dvec2 uv{0};                                    ///< window-local (u, v) metres
+  /// The pane whose glass is at the point, also where lead covers it (surface is then kCameSurface);
+  /// −1 off the glass (the lead lapping onto the wall, the enclosure).
+  std::int32_t pane = -1;
+  double border_distance = 0;   ///< on a pane: distance from the point to the pane's border, metres
+  glm::dvec2 border_normal{0};  ///< on a pane: unit gradient of that distance in (u, v)
+  std::int32_t window = -1;     ///< index into Scene::windows (−1 for the enclosure)
 };
 
-/// Ray casting against the windows of a scene with the surface rules of window_geometry.h: a window counts
+/// The distance from q to the border of `polygon` and its unit gradient (from the nearest border point
+/// toward q; the edge's normal when q is on it). glass.frag loops over the same edges in the same order
+/// (a vertex's two edges tie at the vertex: the first wins, in both).
+double border_distance(const Polygon& polygon, glm::dvec2 q, glm::dvec2& gradient);
+
+/// Ray casting against the windows of a scene with the surface rules of window_geometry.h (a pane's
+/// point is lead when its border distance is below half the came width; off the glass, the lead laps
+/// within half the came width of any border onto the wall): a window counts
 /// only where the ray crosses it going outward (ray · n > 0) at a view depth inside the camera's clip
 /// range (near_m < t (ray · forward) < far_m, as the GPU clips). The scene must outlive this.
 class SceneTracer {
@@ -65,7 +78,10 @@ private:
 };
 
 /// Renders one frame: per pixel the ray through its centre, the surface it sees, and on a pane
-/// shade_pixel() with V = −ray and the pane's procedural detail at the hit point's (u, v).
+/// shade_pixel() with V = −ray and the pane's procedural detail at the hit point's (u, v) for the
+/// pixel's footprint (uv_footprint()); with cames the lead's coverage of the pixel (came_coverage(),
+/// w = |g · dx| + |g · dy|, g the border gradient) mixes the lead in (with_lead()); the lead lapping
+/// onto the wall shows lead_profile(1) · lead.
 /// `lighting` must have one PaneShading per scene pane. Edges are marked.
 RenderedFrame render_cpu(const Scene& scene, const CameraModel& camera, const FrameLighting& lighting,
                          const RenderFeatures& features);

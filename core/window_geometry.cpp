@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <set>
 
 #include <GeographicLib/Math.hpp>
 #include <glm/geometric.hpp>
@@ -42,27 +43,55 @@ void add_quad(WindowGeometry& g, std::vector<std::uint32_t>& indices, const Wind
 WindowGeometry build_window_geometry(const Scene& scene, double margin_m) {
   VITRAIL_CHECK(margin_m > 0);
   WindowGeometry g;
+  std::vector<std::set<std::array<long long, 4>>> window_edges(scene.windows.size());  // every pane edge, per window
   for (std::size_t p = 0; p < scene.panes.size(); ++p) {
     const Pane& pane = scene.panes[p];
     const Window& w = scene.windows[static_cast<std::size_t>(pane.window)];
-    const auto base = static_cast<std::uint32_t>(g.vertices.size());
-    for (const glm::dvec2& q : pane.polygon)
-      g.vertices.push_back(vertex(w.frame.to_world(w.center, q), q, static_cast<std::int32_t>(p)));
+    // Three vertices of its own per triangle: vertex k carries in cap[k] its altitude h_k over the opposite
+    // edge (0 in the other two), so that the interpolated cap is the distance to the triangle's three
+    // edges — a lower bound of the distance to the pane's border, with which glass.frag skips its came loop.
     const std::vector<std::uint32_t> tri = triangulate(pane.polygon);  // CCW in (u, v)
-    for (std::size_t t = 0; t + 2 < tri.size(); t += 3)
-      g.pane_indices.insert(g.pane_indices.end(), {base + tri[t], base + tri[t + 2], base + tri[t + 1]});
+    for (std::size_t t = 0; t + 2 < tri.size(); t += 3) {
+      const glm::dvec2 q[3] = {pane.polygon[tri[t]], pane.polygon[tri[t + 2]], pane.polygon[tri[t + 1]]};
+      const double twice_area = std::abs((q[1].x - q[0].x) * (q[2].y - q[0].y) - (q[1].y - q[0].y) * (q[2].x - q[0].x));
+      const auto base = static_cast<std::uint32_t>(g.vertices.size());
+      for (int k = 0; k < 3; ++k) {
+        const double opposite = glm::length(q[(k + 2) % 3] - q[(k + 1) % 3]);
+        glm::dvec3 cap{0};
+        cap[k] = opposite > 0 ? twice_area / opposite : 0.0;
+        g.vertices.push_back(vertex(w.frame.to_world(w.center, q[k]), q[k], static_cast<std::int32_t>(p), cap));
+      }
+      g.pane_indices.insert(g.pane_indices.end(), {base, base + 1, base + 2});
+    }
 
     const double r = w.came_width_mm / 2000.0;  // half the came width, metres
     if (!(r > 0)) continue;
+    // The glass draws its own lead; the came quads only show where there is no glass, so an edge that
+    // another pane of the window shares (the same two vertices, the other way round) needs none.
+    const auto key = [](glm::dvec2 a, glm::dvec2 b) {
+      const auto q = [](double x) { return static_cast<long long>(std::llround(x * 1e6)); };
+      return std::array<long long, 4>{q(a.x), q(a.y), q(b.x), q(b.y)};
+    };
+    std::set<std::array<long long, 4>>& edges = window_edges[static_cast<std::size_t>(pane.window)];
+    if (edges.empty())
+      for (int other : w.panes)
+        for (std::size_t i = 0, m = scene.panes[static_cast<std::size_t>(other)].polygon.size(); i < m; ++i) {
+          const Polygon& poly = scene.panes[static_cast<std::size_t>(other)].polygon;
+          edges.insert(key(poly[i], poly[(i + 1) % m]));
+        }
     const std::size_t n = pane.polygon.size();
+    const auto outer = [&](std::size_t i) {
+      return !edges.count(key(pane.polygon[(i + 1) % n], pane.polygon[i]));
+    };
     for (std::size_t i = 0; i < n; ++i) {
       const glm::dvec2 a = pane.polygon[i], b = pane.polygon[(i + 1) % n];
       const double len = glm::length(b - a);
-      if (len > 0) {  // a valid polygon has no zero-length edge; a hand-built one may
+      if (len > 0 && outer(i)) {  // a valid polygon has no zero-length edge; a hand-built one may
         const glm::dvec2 t = (b - a) / len, m{-t.y, t.x};
         const glm::dvec2 strip[4] = {a - r * m, b - r * m, b + r * m, a + r * m};
         add_quad(g, g.came_indices, w, strip, kCameSurface, glm::dvec3{0});
       }
+      if (!outer(i) && !outer((i + n - 1) % n)) continue;  // a vertex inside the window
       // The joint: the square around the vertex, cut to its disk by the fragment shader.
       const glm::dvec2 joint[4] = {a + glm::dvec2{-r, -r}, a + glm::dvec2{r, -r}, a + glm::dvec2{r, r},
                                    a + glm::dvec2{-r, r}};
@@ -174,6 +203,22 @@ glm::mat4 CameraModel::view_projection() const { return glm::mat4(view_projectio
 glm::dvec2 CameraModel::project(glm::dvec3 world) const {
   const glm::dvec4 clip = view_projection_d() * glm::dvec4(world, 1.0);
   return {(clip.x / clip.w + 1) / 2 * width, (1 - clip.y / clip.w) / 2 * height};
+}
+
+PixelSteps pixel_steps(const CameraModel& c) {
+  const double t = tan_half(c.fov_deg);
+  return {2 * t * c.aspect() / c.width * c.right, -2 * t / c.height * c.up};
+}
+
+UvFootprint uv_footprint(const CameraModel& camera, const PixelSteps& steps, const WindowFrame& frame, glm::dvec3 point) {
+  const glm::dvec3 d = point - camera.position;
+  const double lambda = glm::dot(d, camera.forward), dn = glm::dot(d, frame.n);
+  if (!(std::abs(dn) > 0)) return {};
+  const auto step = [&](glm::dvec3 s) {
+    const glm::dvec3 dp = lambda * (s - (glm::dot(s, frame.n) / dn) * d);
+    return glm::dvec2{glm::dot(dp, frame.u), glm::dot(dp, frame.v)};
+  };
+  return {step(steps.x), step(steps.y)};
 }
 
 CameraModel camera_for(const Scene& scene, const WindowGeometry& geometry, int width, int height) {

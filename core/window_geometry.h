@@ -21,6 +21,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "core/pane_lighting.h"
 #include "core/scene.h"
 
 namespace vitrail {
@@ -32,8 +33,11 @@ inline constexpr std::int32_t kCameSurface = -2;       ///< lead came
 struct RenderVertex {
   float position[3];    ///< world ENU metres                                     (location 0, offset 0)
   float uv[2];          ///< window-local (u, v) metres (0 on the enclosure)       (location 1, offset 12)
-  float cap[3];         ///< came joints: centre (u, v) and radius, metres; radius 0 everywhere else
-                        ///< (the fragment is discarded at distance ≥ radius)      (location 2, offset 20)
+  float cap[3];         ///< came joints: centre (u, v) and radius, metres; radius 0 on came strips
+                        ///< (the fragment is discarded at distance ≥ radius). Pane triangles (each with
+                        ///< its own three vertices): vertex k's altitude over the opposite edge in
+                        ///< component k, 0 in the others, so that interpolated it is the distance to the
+                        ///< triangle's edges                                       (location 2, offset 20)
   std::int32_t surface; ///< pane index, kCameSurface or kEnclosureSurface         (location 3, offset 32, integer)
 };
 static_assert(sizeof(RenderVertex) == 36);
@@ -77,6 +81,19 @@ struct CameraModel {
   /// The image point (x, y) in pixel units of a world point (same convention as ray_at), by the double matrix.
   glm::dvec2 project(glm::dvec3 world) const;
 };
+
+/// The per-pixel steps of the camera's unnormalised ray r(x, y) = forward + x·step_x + y·step_y (pixel
+/// units, y down): step_x = 2 tan(fov/2) aspect/W · right, step_y = −2 tan(fov/2)/H · up. The GPU gets
+/// them as uniforms.
+struct PixelSteps {
+  glm::dvec3 x{0}, y{0};
+};
+PixelSteps pixel_steps(const CameraModel& camera);
+/// The window-local (u, v) extent of one pixel step at the point `point` of the plane of `frame`
+/// (normal n = u × v), exact for the pinhole: with D = point − eye and λ = D · forward,
+///   ∂P/∂x = λ (step_x − (step_x · n)/(D · n) D),   ∂uv/∂x = (∂P/∂x · u, ∂P/∂x · v),   the same for y.
+/// glass.frag evaluates the same formula in float (no screen-space derivatives, so the CPU can match).
+UvFootprint uv_footprint(const CameraModel& camera, const PixelSteps& steps, const WindowFrame& frame, glm::dvec3 point);
 
 /// A camera whose far plane reaches past the enclosure's farthest corner (the one to hand the GPU).
 CameraModel camera_for(const Scene& scene, const WindowGeometry& geometry, int width, int height);

@@ -13,7 +13,8 @@ Program glass_program(const RenderFeatures& features) {
   const Shader vert(GL_VERTEX_SHADER, shader_with_prelude(shaders::shader_source("glass.vert"), defines), "glass.vert");
   const Shader frag(GL_FRAGMENT_SHADER,
                     shader_with_prelude(shaders::shader_source("glass.frag"),
-                                 defines + std::string(shaders::shader_source("noise.glsl")) + "\n#line 2\n"),
+                                 defines + glass_shader_constants() + std::string(shaders::shader_source("noise.glsl")) +
+                                     "\n#line 2\n"),
                     "glass.frag");
   return Program({std::cref(vert), std::cref(frag)});
 }
@@ -45,6 +46,31 @@ Renderer::Renderer(const Scene& scene, const RenderFeatures& features, int width
   vao_.element_buffer(indices_);
   std::vector<PaneShading> empty(std::max<std::size_t>(1, scene.panes.size()));
   shading_.set_data(empty, GL_DYNAMIC_DRAW);
+  // Per pane, fixed for the scene: the window's axes, the half came width and the outline (glass.frag PaneFrame).
+  struct PaneFrame {
+    float u_r[4];
+    float v_axis[4];
+    std::uint32_t range[4];
+  };
+  static_assert(sizeof(PaneFrame) == 48);
+  std::vector<PaneFrame> frames(std::max<std::size_t>(1, scene.panes.size()), PaneFrame{});
+  std::vector<float> points;
+  for (std::size_t p = 0; p < scene.panes.size(); ++p) {
+    const Pane& pane = scene.panes[p];
+    const Window& w = scene.windows[static_cast<std::size_t>(pane.window)];
+    PaneFrame& f = frames[p];
+    const double r = features.cames ? std::max(0.0, w.came_width_mm / 2000.0) : 0.0;
+    f = {{static_cast<float>(w.frame.u.x), static_cast<float>(w.frame.u.y), static_cast<float>(w.frame.u.z), static_cast<float>(r)},
+         {static_cast<float>(w.frame.v.x), static_cast<float>(w.frame.v.y), static_cast<float>(w.frame.v.z), 0.f},
+         {static_cast<std::uint32_t>(points.size() / 2), static_cast<std::uint32_t>(pane.polygon.size()), 0u, 0u}};
+    for (const glm::dvec2& q : pane.polygon) {
+      points.push_back(static_cast<float>(q.x));
+      points.push_back(static_cast<float>(q.y));
+    }
+  }
+  if (points.empty()) points.assign(2, 0.f);
+  frames_.set_data(frames);
+  outlines_.set_data(points);
   if (features.interior && scene.interior) interior_ = std::make_unique<InteriorPass>(scene, interior);
 }
 
@@ -87,7 +113,15 @@ void Renderer::draw(const FrameLighting& lighting) {
               static_cast<float>(camera_.position.z));
   glUniform3f(2, static_cast<float>(lighting.lprime.x), static_cast<float>(lighting.lprime.y),
               static_cast<float>(lighting.lprime.z));
+  glUniform3f(3, static_cast<float>(lighting.lead.x), static_cast<float>(lighting.lead.y), static_cast<float>(lighting.lead.z));
+  const PixelSteps steps = pixel_steps(camera_);
+  glUniform3f(4, static_cast<float>(steps.x.x), static_cast<float>(steps.x.y), static_cast<float>(steps.x.z));
+  glUniform3f(5, static_cast<float>(steps.y.x), static_cast<float>(steps.y.y), static_cast<float>(steps.y.z));
+  glUniform3f(6, static_cast<float>(camera_.forward.x), static_cast<float>(camera_.forward.y),
+              static_cast<float>(camera_.forward.z));
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, shading_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, frames_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, outlines_.id());
   draw_geometry();
   if (interior_) {
     interior_->draw(vp);
@@ -112,13 +146,13 @@ void Renderer::draw_geometry() {
   // With the interior drawn, it is what surrounds the camera; the enclosure box would hide it.
   draw_range(0, pane_count_ + (interior_ ? 0 : enclosure_count_));
   if (features_.cames && came_count_ > 0) {
-    // Cames lie in the glass plane: a depth-only offset toward the eye makes them win without parallax.
-    glDepthFunc(GL_LEQUAL);
+    // Cames lie in the glass plane. The glass draws its own lead (coverage in glass.frag); a depth-only
+    // offset away from the eye makes every came quad lose to the glass without parallax, so they show
+    // only the lead lapping onto the wall, where there is no glass.
     glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(-1.0f, -1.0f);
+    glPolygonOffset(1.0f, 1.0f);
     draw_range(pane_count_ + enclosure_count_, came_count_);
     glDisable(GL_POLYGON_OFFSET_FILL);
-    glDepthFunc(GL_LESS);
   }
 }
 

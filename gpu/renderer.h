@@ -1,6 +1,6 @@
 #pragma once
 // The GPU renderer: the scene's windows through gpu/shaders/glass.{vert,frag} into a float framebuffer,
-// the same image as render_cpu() (docs/rendering.md). Per frame only the PaneShading buffer (64 bytes a
+// the same image as render_cpu() (docs/rendering.md). Per frame only the PaneShading buffer (96 bytes a
 // pane) and the camera uniforms change; geometry and the program variant are built once.
 #include <map>
 #include <memory>
@@ -56,6 +56,7 @@ private:
   Program program_;
   Program baseline_;
   Buffer vertices_, indices_, shading_;
+  Buffer frames_, outlines_;  // glass.frag PaneFrame per pane and the panes' outline points (binding 1, 2)
   VertexArray vao_;
   Framebuffer framebuffer_;
   std::size_t pane_count_ = 0, came_count_ = 0, enclosure_count_ = 0;  // indices per range

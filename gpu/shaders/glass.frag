@@ -1,34 +1,56 @@
 #version 450 core
 // vitrail: the stained-glass fragment, exactly shade_pixel() of core/pane_lighting.h in float.
 // Assembly by the C++ side, in this order: this file's first line (#version), shader_defines() of the
-// variant (VITRAIL_SKY, VITRAIL_CAMES, VITRAIL_LOBE, VITRAIL_THICKNESS_NOISE, VITRAIL_RIPPLE), noise.glsl,
-// then the rest of this file. docs/rendering.md states the formula, the units and the tolerances.
+// variant (VITRAIL_SKY, VITRAIL_CAMES, VITRAIL_LOBE, VITRAIL_THICKNESS_NOISE, VITRAIL_RIPPLE,
+// VITRAIL_STREAKS, VITRAIL_SEEDS), glass_shader_constants() (the constants of core/pane_lighting.h),
+// noise.glsl, then the rest of this file. docs/rendering.md states the formula, the units and the tolerances.
 //
 // Per pixel, with S = panes[pane]:
 //   L'' = ripple ? normalize(L' + S.ripple * w) : L'     w = 3 value noises at uv * 4F
 //   x = |V - L''|^2 / 2,  h = lobe ? lobe_power(x, n) : 0      (= max(0, V . L'')^n)
-//   XYZ = g * (S.direct * (S.diffuse_weight + S.lobe_weight * h) + (sky ? S.sky : 0)),
-//   g = thickness ? exp(-S.tau * (f - 1)) : 1,  f = 1 + a * noise(uv * F)
+//   XYZ = M * g * (S.direct * (S.diffuse_weight + S.lobe_weight * h) + (sky ? S.sky : 0)),
+//   g = thickness ? exp(-S.tau * (f - 1)) : 1,  f = 1 + a * noise(uv * F) (+ the streaks), M the seed
+//   cames: XYZ = (1 - c) XYZ + c * p(d / r) * lead, c the lead's coverage of the pixel (came_coverage())
 //   colour = M_sRGB * XYZ, alpha = 683 * Y (luminance, cd/m2)
 
-// core/pane_lighting.h PaneShading, std430, 64 bytes per pane.
+// core/pane_lighting.h PaneShading, std430, 96 bytes per pane.
 struct PaneShading {
   vec4 direct_diffuse;  // xyz: s * XYZ(E T) [W m-2]; w: diffuse_weight [1/sr]
   vec4 sky_lobe;        // xyz: sky XYZ radiance [W m-2 sr-1]; w: lobe_weight [1/sr]
   vec4 tau_exponent;    // xyz: thickness optical depth per X, Y, Z; w: lobe exponent n
   vec4 detail;          // x: sunlit fraction, y: thickness amplitude a, z: ripple (rad), w: noise cells per metre F
+  vec4 streak_axes;     // xy: A (along the cords), zw: B (across), cells per metre
+  vec4 texture;         // x: streak amplitude, y: seed cells per metre S, z: seed radius (cells), w: seed contrast
 };
 layout(std430, binding = 0) readonly buffer PaneShadings {
   PaneShading panes[];
 };
+// gpu/renderer.cpp PaneFrame: the pane's window axes, half came width and outline (the pane polygon's
+// vertices in (u, v), in order, in outline_points[first .. first + count)).
+struct PaneFrame {
+  vec4 u_r;     // xyz: the window's u axis (world); w: half the came width r, metres (0: no cames)
+  vec4 v_axis;  // xyz: the window's v axis (world)
+  uvec4 range;  // x: first outline point, y: count
+};
+layout(std430, binding = 1) readonly buffer PaneFrames {
+  PaneFrame frames[];
+};
+layout(std430, binding = 2) readonly buffer OutlinePoints {
+  vec2 outline_points[];
+};
 
-layout(location = 1) uniform vec3 u_camera;  // eye position, world ENU metres
-layout(location = 2) uniform vec3 u_lprime;  // FrameLighting::lprime = -sun (unit)
+layout(location = 1) uniform vec3 u_camera;   // eye position, world ENU metres
+layout(location = 2) uniform vec3 u_lprime;   // FrameLighting::lprime = -sun (unit)
+layout(location = 3) uniform vec3 u_lead;     // FrameLighting::lead, XYZ W m-2 sr-1
+layout(location = 4) uniform vec3 u_step_x;   // PixelSteps::x (core/window_geometry.h)
+layout(location = 5) uniform vec3 u_step_y;   // PixelSteps::y
+layout(location = 6) uniform vec3 u_forward;  // CameraModel::forward
 
 layout(location = 0) in vec3 v_world;
 layout(location = 1) in vec2 v_uv;
 layout(location = 2) flat in vec3 v_cap;
 layout(location = 3) flat in int v_surface;
+layout(location = 4) in vec3 v_edge;  // pane: distances to its triangle's edges (<= the border distance)
 
 layout(location = 0) out vec4 o_color;    // linear sRGB radiance W m-2 sr-1; alpha: luminance cd/m2
 layout(location = 1) out int o_surface;   // pane index, -2 came, -1 enclosure (R32I attachment)
@@ -48,23 +70,47 @@ float lobe_power(float x, float n) {
   return exp(n * ln);
 }
 
+// core uv_footprint(): the (u, v) extent of one pixel step at the fragment.
+vec2 uv_step(vec3 stp, vec3 D, float lambda, float dn, vec3 n, vec3 u, vec3 v) {
+  vec3 dp = lambda * (stp - (dot(stp, n) / dn) * D);
+  return vec2(dot(dp, u), dot(dp, v));
+}
+
 void main() {
   if (v_surface < 0) {
 #ifdef VITRAIL_CAMES
     // A came joint is a square cut to its disk: the came is the set within half its width of a border.
+    // Glass wins over came quads (docs/rendering.md "Depth rules"), so these are the lead lapping onto the wall.
     if (v_cap.z > 0.0 && length(v_uv - v_cap.xy) >= v_cap.z) discard;
+    vec3 lead = v_surface == -2 ? (1.0 - VITRAIL_LEAD_PROFILE_DEPTH) * u_lead : vec3(0.0);
+#else
+    vec3 lead = vec3(0.0);
 #endif
-    o_color = vec4(0.0);
+    o_color = vec4(XYZ_TO_LINEAR_SRGB * lead, 683.0 * lead.y);
     o_surface = v_surface;
     o_sunlit = 0.0;
     return;
   }
   PaneShading s = panes[v_surface];
+  PaneFrame pf = frames[v_surface];
   vec3 V = normalize(u_camera - v_world);
   uint seed = 4u * uint(v_surface);
   vec3 L = u_lprime;
+#if defined(VITRAIL_CAMES) || defined(VITRAIL_STREAKS) || defined(VITRAIL_SEEDS)
+  vec3 D = v_world - u_camera;
+  vec3 n = cross(pf.u_r.xyz, pf.v_axis.xyz);
+  float lambda = dot(D, u_forward), dn = dot(D, n);
+  vec2 fx = uv_step(u_step_x, D, lambda, dn, n, pf.u_r.xyz, pf.v_axis.xyz);
+  vec2 fy = uv_step(u_step_y, D, lambda, dn, n, pf.u_r.xyz, pf.v_axis.xyz);
+  float omega = max(length(fx), length(fy));
+#endif
 #ifdef VITRAIL_THICKNESS_NOISE
   float f = 1.0 + s.detail.y * value_noise(v_uv * s.detail.w, seed);
+#ifdef VITRAIL_STREAKS
+  float band = length(s.streak_axes.zw) * omega;
+  f += s.texture.x * (1.0 / (1.0 + band * band)) *
+       value_noise(vec2(dot(v_uv, s.streak_axes.xy), dot(v_uv, s.streak_axes.zw)), seed + VITRAIL_STREAK_STREAM);
+#endif
 #endif
 #ifdef VITRAIL_RIPPLE
   vec2 q = v_uv * (s.detail.w * RIPPLE_OCTAVE);
@@ -81,10 +127,70 @@ void main() {
 #ifdef VITRAIL_SKY
   xyz += s.sky_lobe.xyz;
 #endif
+  vec3 g = vec3(1.0);
 #ifdef VITRAIL_THICKNESS_NOISE
-  xyz *= exp(-s.tau_exponent.xyz * (f - 1.0));
+  g = exp(-s.tau_exponent.xyz * (f - 1.0));
+#endif
+#ifdef VITRAIL_SEEDS
+  if (s.texture.y > 0.0) {
+    vec2 qs = v_uv * s.texture.y;
+    vec2 fl = floor(qs);
+    ivec2 ic = ivec2(fl);
+    uint ks = seed + VITRAIL_SEED_STREAM;
+    if (noise_lattice(ic, ks) < 0.0) {  // a seed in this cell
+      float rho = s.texture.z;
+      float radius = rho * (0.75 + 0.25 * noise_lattice(ic, ks + 1u));
+      vec2 centre = vec2(fl.x + 0.5 + (0.5 - rho) * noise_lattice(ic, ks + 2u),
+                         fl.y + 0.5 + (0.5 - rho) * noise_lattice(ic, ks + 3u));
+      vec2 e = qs - centre;
+      float t2 = dot(e, e) / (radius * radius);
+      if (t2 < 1.0) {
+        float spread = s.texture.y * omega / radius;
+        g *= 1.0 + s.texture.w / (1.0 + spread * spread) * ((3.0 * t2 - 1.0) * (1.0 - t2));
+      }
+    }
+  }
+#endif
+  xyz *= g;
+  int surface = v_surface;
+#ifdef VITRAIL_CAMES
+  float r = pf.u_r.w;
+  // The border is at least min(v_edge) away (the triangle lies inside the pane) and the lead reaches
+  // r + w/2 with w <= |fx| + |fy|: beyond that the coverage is 0 and the loop can be skipped (the CPU
+  // runs it and gets 0 too).
+  if (r > 0.0 && min(v_edge.x, min(v_edge.y, v_edge.z)) <= r + 0.5 * (length(fx) + length(fy))) {
+    // core border_distance(): the nearest edge of the pane's own border (the lead network's nearest
+    // point for a point of the pane), first edge wins a tie.
+    uint first = pf.range.x, count = pf.range.y;
+    float best2 = 1e30;
+    vec2 best_e = vec2(0.0), best_ab = vec2(1.0, 0.0);
+    for (uint i = 0u; i < count; ++i) {
+      vec2 a = outline_points[first + i];
+      vec2 b = outline_points[first + (i + 1u == count ? 0u : i + 1u)];
+      vec2 ab = b - a, aq = v_uv - a;
+      float len2 = dot(ab, ab);
+      float t = len2 > 0.0 ? clamp(dot(aq, ab) / len2, 0.0, 1.0) : 0.0;
+      vec2 e = aq - t * ab;
+      float d2 = dot(e, e);
+      if (d2 < best2) {
+        best2 = d2;
+        best_e = e;
+        best_ab = ab;
+      }
+    }
+    float dist = sqrt(best2);
+    vec2 grad = best2 > 0.0 ? best_e / dist
+                            : (dot(best_ab, best_ab) > 0.0 ? vec2(-best_ab.y, best_ab.x) / length(best_ab) : vec2(1.0, 0.0));
+    float wd = max(abs(dot(grad, fx)) + abs(dot(grad, fy)), 1e-9);
+    float c = clamp((min(dist + r, 0.5 * wd) - max(dist - r, -0.5 * wd)) / wd, 0.0, 1.0);
+    if (c > 0.0) {
+      float sp = min(dist / r, 1.0);
+      xyz = (1.0 - c) * xyz + (c * (1.0 - VITRAIL_LEAD_PROFILE_DEPTH * sp * sp)) * u_lead;
+    }
+    if (dist < r) surface = -2;
+  }
 #endif
   o_color = vec4(XYZ_TO_LINEAR_SRGB * xyz, 683.0 * xyz.y);
-  o_surface = v_surface;
-  o_sunlit = s.detail.x;
+  o_surface = surface;
+  o_sunlit = surface >= 0 ? s.detail.x : 0.0;
 }

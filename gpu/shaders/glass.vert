@@ -14,11 +14,13 @@ layout(location = 0) out vec3 v_world;
 layout(location = 1) out vec2 v_uv;
 layout(location = 2) flat out vec3 v_cap;
 layout(location = 3) flat out int v_surface;
+layout(location = 4) out vec3 v_edge;     // pane triangles: distances to the triangle's three edges (a_cap)
 
 void main() {
   v_world = a_position;
   v_uv = a_uv;
   v_cap = a_cap;
+  v_edge = a_cap;
   v_surface = a_surface;
   gl_Position = u_view_projection * vec4(a_position, 1.0);
 }

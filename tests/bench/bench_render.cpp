@@ -97,6 +97,32 @@ void BM_GlassShaderGrid(benchmark::State& state) {
 }
 BENCHMARK(BM_GlassShaderGrid)->Arg(0)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The cost of each appearance knob of the windows (docs/performance.md "Appearance"): the balanced frame
+// at 1280×720 with the glass-texture and came features switched on one at a time over a plain base
+// (no cames, no texture), and all together, without the interior pass. Process CPU time (llvmpipe renders on this process's
+// threads); run with --benchmark_enable_random_interleaving=true and compare medians.
+const char* kAppearance[] = {"plain", "cames", "thickness", "streaks", "hammered", "seeds", "all"};
+void BM_Appearance(benchmark::State& state) {
+  const int variant = static_cast<int>(state.range(0));
+  const Frame& f = frame_for("balanced");
+  Setup& s = setup();
+  RenderFeatures ft = s.pipelines["balanced/scene"]->features();
+  const RenderFeatures all = ft;
+  ft.cames = variant == 1 || (variant == 6 && all.cames);
+  ft.thickness_noise = variant == 2 || variant == 3 || (variant == 6 && all.thickness_noise);
+  ft.streaks = variant == 3 || (variant == 6 && all.streaks);
+  ft.ripple = variant == 4 || (variant == 6 && all.ripple);
+  ft.seeds = variant == 5 || (variant == 6 && all.seeds);
+  ft.interior = false;  // the windows alone: the knobs' share of the glass shader
+  gpu::Renderer r(s.scene, ft, 1280, 720);
+  for (auto _ : state) {
+    r.draw(f.lighting);
+    glFinish();
+  }
+  state.SetLabel(kAppearance[variant]);
+}
+BENCHMARK(BM_Appearance)->DenseRange(0, 6)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Repetitions(5);
+
 // The CPU side of a frame: sun, daylight, sky, occlusion and the per-pane spectral lighting.
 void BM_FrameLighting(benchmark::State& state) {
   const char* preset = kPresets[state.range(0)];

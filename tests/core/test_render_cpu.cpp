@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
+#include "core/glass.h"
 #include "core/illuminance.h"
 #include "core/occlusion.h"
 #include "core/pane_lighting.h"
@@ -41,6 +43,7 @@ Scene window_scene(std::vector<Pane> panes, double came_mm, double facing = 180)
   s.camera.position = w.center - 4.0 * w.frame.n;
   s.camera.look_at = w.center;
   s.camera.fov_deg = 60;
+  s.fidelity.texture = false;  // the untextured model; the texture tests turn it on
   return s;
 }
 
@@ -79,6 +82,10 @@ bool finite(const Xyz& c) { return std::isfinite(c.x) && std::isfinite(c.y) && s
 // The world point at window-local (u, v).
 glm::dvec3 at(const Scene& s, double u, double v) { return s.windows[0].frame.to_world(s.windows[0].center, {u, v}); }
 
+SurfaceHit tracer_free_trace(const Scene& s, const CameraModel& cam, int i, int j) {
+  return SceneTracer(s, true).trace(cam, cam.ray(i, j));
+}
+
 std::int32_t surface_at(const Scene& s, const CameraModel& cam, const SceneTracer& tracer, double u, double v) {
   return tracer.trace(cam, glm::normalize(at(s, u, v) - cam.position)).surface;
 }
@@ -106,7 +113,7 @@ TEST(RenderCpu, SunlitHalfGivesExactlyHalfTheDirectLight) {
 }
 
 TEST(RenderCpu, WindowFacingAwayFromTheSunShowsSkyLightOnly) {
-  const Scene s = two_panes(20, 0);  // facing north, the sun in the south
+  const Scene s = two_panes(0, 0);  // facing north, the sun in the south; no lead
   const Enu sun = enu_from_az_el(180, 40);
   const CieSky sky(cie_sky_type(12), sun, clear_sky_diffuse_lux(50, 1.0));
   const Occlusion occ(s);
@@ -166,7 +173,7 @@ TEST(RenderCpu, NightIsExactlyBlack) {
   }
 }
 
-TEST(RenderCpu, CamesAreBlackWithRoundJoints) {
+TEST(RenderCpu, CamesAreLeadWithRoundJoints) {
   const Scene s = two_panes(100);  // 5 cm each side of every border
   const CameraModel cam = CameraModel::from(s.camera, 160, 120);
   const SceneTracer tracer(s, true);
@@ -181,16 +188,86 @@ TEST(RenderCpu, CamesAreBlackWithRoundJoints) {
   EXPECT_EQ(SceneTracer(s, false).trace(cam, glm::normalize(at(s, 0, 0.5) - cam.position)).surface, 1);
 
   const SceneOptics optics(s, WavelengthGrid::sampled(16), OpticsModel::full);
-  const RenderedFrame f =
-      render_cpu(s, cam, frame_lighting(optics, daylight(180, 30), visibility(2, 1, 8000)), all_features());
-  std::size_t cames = 0;
-  for (std::size_t k = 0; k < f.surface.size(); ++k) {
-    if (f.surface[k] != kCameSurface) continue;
-    ++cames;
-    EXPECT_EQ(f.rgb[3 * k] + f.rgb[3 * k + 1] + f.rgb[3 * k + 2], 0.f);
-    EXPECT_EQ(f.sunlit[k], 0.f);
+  FrameLighting light = frame_lighting(optics, daylight(180, 30), visibility(2, 1, 8000));
+  EXPECT_EQ(light.lead.y, 0.0);  // no interior: nothing lights the lead from inside
+  const RenderedFrame black = render_cpu(s, cam, light, all_features());
+  light.lead = {0.02, 0.021, 0.023};  // a room-lit grey
+  const RenderedFrame f = render_cpu(s, cam, light, all_features());
+  const PixelSteps steps = pixel_steps(cam);
+  std::size_t cames = 0, full = 0;
+  for (int j = 0; j < f.height; ++j) {
+    for (int i = 0; i < f.width; ++i) {
+      const std::size_t k = f.index(i, j);
+      if (f.surface[k] != kCameSurface) continue;
+      ++cames;
+      EXPECT_EQ(f.sunlit[k], 0.f);
+      const SurfaceHit hit = tracer.trace(cam, cam.ray(i, j));
+      if (hit.pane < 0) {  // on the wall: lead_profile(1) · lead, also where the glass would be black
+        EXPECT_NEAR(f.luminance[k], kMaxLuminousEfficacy * 0.021 * (1 - kLeadProfileDepth), 1e-5);
+        continue;
+      }
+      const UvFootprint fp = uv_footprint(cam, steps, s.windows[0].frame, hit.point);
+      const double w = std::abs(glm::dot(hit.border_normal, fp.dx)) + std::abs(glm::dot(hit.border_normal, fp.dy));
+      if (hit.border_distance > 0.05 - w / 2) continue;  // the lead's edge: partly glass
+      ++full;  // wholly lead: the rounded profile of the room-lit grey, and black without light
+      EXPECT_NEAR(f.luminance[k], kMaxLuminousEfficacy * 0.021 * lead_profile(hit.border_distance / 0.05), 1e-5);
+      EXPECT_EQ(black.luminance[k], 0.f);
+    }
   }
   EXPECT_GT(cames, 300u);
+  EXPECT_GT(full, 150u);
+}
+
+TEST(RenderCpu, CameCoverageIsTheBoxFilterOfTheStrip) {
+  // The analytic coverage against a numerical box filter of |s| < r over the pixel [d − w/2, d + w/2].
+  for (double r : {0.001, 0.004, 0.02}) {
+    for (double w : {0.0005, 0.003, 0.01, 0.05}) {
+      for (double d = 0; d < r + w; d += 0.0001) {
+        int in = 0;
+        constexpr int n = 20000;
+        for (int k = 0; k < n; ++k) in += std::abs(d - w / 2 + w * (k + 0.5) / n) < r ? 1 : 0;
+        ASSERT_NEAR(came_coverage(d, r, w), static_cast<double>(in) / n, 2e-4) << r << " " << w << " " << d;
+      }
+    }
+  }
+  EXPECT_EQ(came_coverage(0, 0.004, 0.001), 1.0);                // a wide came covers its pixels wholly
+  EXPECT_DOUBLE_EQ(came_coverage(0, 0.004, 0.08), 0.1);          // a far one by its share, 2r/w
+  EXPECT_EQ(came_coverage(0.045, 0.004, 0.08), 0.0);             // nothing beyond r + w/2
+  EXPECT_EQ(came_coverage(0, 0, 0.01), 0.0);                     // no cames
+  EXPECT_DOUBLE_EQ(lead_profile(0), 1.0);
+  EXPECT_DOUBLE_EQ(lead_profile(2), 1 - kLeadProfileDepth);
+}
+
+TEST(RenderCpu, FarCamesStayThinDarkLinesDarkeningByTheirArea) {
+  // One glass on both sides of a vertical 8 mm came, seen from 60 m: the came is a fifth of a pixel
+  // wide (0.38 of a pixel), yet every row crossing it is darker by the came's share of the pixels, with no gaps.
+  Scene s = window_scene({pane("w/l", "iron-green-antique", {{-1, -1}, {0, -1}, {0, 1}, {-1, 1}}),
+                          pane("w/r", "iron-green-antique", {{0, -1}, {1, -1}, {1, 1}, {0, 1}})},
+                         8);
+  s.camera.position = s.windows[0].center - 60.0 * s.windows[0].frame.n;
+  s.camera.fov_deg = 3;
+  const CameraModel cam = CameraModel::from(s.camera, 200, 150);
+  const SceneOptics optics(s, WavelengthGrid::sampled(16), OpticsModel::full);
+  const FrameLighting light = frame_lighting(optics, daylight(180, 30), visibility(2, 1, 8000));
+  const RenderedFrame f = render_cpu(s, cam, light, all_features(false));
+  const double glass = kMaxLuminousEfficacy * (light.panes[0].direct[1] * double{light.panes[0].diffuse_weight} + light.panes[0].sky[1]);
+  const double pixel_m = 60 * 2 * std::tan(1.5 * kPi / 180) / 150;  // the pixel's width on the glass
+  ASSERT_GT(pixel_m, 2.5 * 0.008);
+  int rows = 0;
+  for (int j = 40; j < 110; ++j) {  // rows well inside the window (its 2 m span 95 rows about 75)
+    double darkening = 0, darkest = 1;
+    for (int i = 0; i < f.width; ++i) {
+      const SurfaceHit hit = tracer_free_trace(s, cam, i, j);
+      if (hit.pane < 0 || std::abs(hit.uv.x) > 0.5) continue;  // away from the window's outer border
+      const double rel = f.luminance[f.index(i, j)] / glass;
+      darkening += 1 - rel;
+      darkest = std::min(darkest, rel);
+    }
+    ++rows;
+    EXPECT_NEAR(darkening, 0.008 / pixel_m, 0.05 * 0.008 / pixel_m) << "row " << j;  // the came's area, in pixels
+    EXPECT_LT(darkest, 1 - 0.4 * 0.008 / pixel_m) << "row " << j;                    // visible in every row
+  }
+  EXPECT_EQ(rows, 70);
 }
 
 TEST(RenderCpu, PaneIdsAndEdgesAtKnownPixels) {
@@ -521,6 +598,186 @@ TEST(RenderCpu, ShaderDefinesFollowTheScene) {
   f = render_features(two_panes(8), {0.1, 0.02, 8});
   EXPECT_EQ(shader_defines(f), "#define VITRAIL_SKY 1\n#define VITRAIL_CAMES 1\n#define VITRAIL_LOBE 1\n"
                                "#define VITRAIL_THICKNESS_NOISE 1\n#define VITRAIL_RIPPLE 1\n");
+}
+
+// A pane shading with only the texture fields set (the light is irrelevant to M and f).
+PaneShading textured(double seeds_per_m2, double radius_m, double contrast, double streak = 0) {
+  PaneShading s;
+  const double cells = std::sqrt(2 * seeds_per_m2);
+  s.seed_cells = static_cast<float>(cells);
+  s.seed_radius = static_cast<float>(radius_m * cells);
+  s.seed_contrast = static_cast<float>(contrast);
+  s.noise_frequency = 16;
+  s.streak_amplitude = static_cast<float>(streak);
+  s.streak_axes[0] = 20;     // along u: cells of 50 mm
+  s.streak_axes[3] = 333.f;  // across (v): cells of 3 mm
+  return s;
+}
+
+TEST(RenderCpu, SeedsRedistributeLightWithoutCreatingIt) {
+  RenderFeatures ft;
+  ft.seeds = true;
+  const PaneShading s = textured(400, 0.002, 0.6);  // 4 per dm², up to 2 mm
+  double sum = 0, lo = 1, hi = 1;
+  std::size_t n = 0, in_seed = 0;
+  constexpr double step = 0.0001;  // 0.1 mm: 20 samples across the smallest seed
+  for (double v = 0; v < 0.5; v += step) {
+    for (double u = 0; u < 0.5; u += step) {
+      const double m = pane_detail(s, 3, {u, v}, ft).seed;
+      sum += m;
+      lo = std::min(lo, m);
+      hi = std::max(hi, m);
+      ++n;
+      in_seed += m != 1.0 ? 1 : 0;
+    }
+  }
+  EXPECT_NEAR(sum / static_cast<double>(n), 1.0, 2e-4);  // b(t) has zero mean over each seed: flux kept
+  EXPECT_LT(lo, 1 - 0.55);                               // a dark core (1 − c at the centre)
+  EXPECT_GT(hi, 1 + 0.18);                               // a bright halo (up to 1 + c/3)
+  EXPECT_LE(hi, 1 + double{s.seed_contrast} / 3 + 1e-12);
+  // Half the cells of 1/√(2 · 400) m hold a seed, radii uniform in [1, 2] mm: mean area π 0.583 (2 mm)²,
+  // 400 × 7.3 mm² per m² = 0.29 % of the glass.
+  const double share = static_cast<double>(in_seed) / static_cast<double>(n);
+  EXPECT_GT(share, 0.002);
+  EXPECT_LT(share, 0.005);
+  // Seen through a pixel much larger than a seed, the spot fades to its mean (no sparkling dots).
+  UvFootprint far;
+  far.dx = {0.02, 0};
+  far.dy = {0, 0.02};
+  double worst = 0;
+  for (double v = 0; v < 0.2; v += 0.0003)
+    for (double u = 0; u < 0.2; u += 0.0003) worst = std::max(worst, std::abs(pane_detail(s, 3, {u, v}, far, ft).seed - 1));
+  EXPECT_LT(worst, 0.6 * 0.011);  // φ = 1/(1 + (S ω/R)²) ≤ 0.011 at 20 mm pixels over ≤ 2 mm seeds
+  EXPECT_GT(worst, 0.0);
+}
+
+TEST(RenderCpu, StreaksRunAlongTheCords) {
+  RenderFeatures ft;
+  ft.thickness_noise = true;
+  ft.streaks = true;
+  const PaneShading s = textured(0, 0, 0, 0.05);
+  // Correlation of f − 1 at a 5 mm lag along the cords (u) and across them (v).
+  const auto correlation = [&](glm::dvec2 lag) {
+    double sxy = 0, sxx = 0, syy = 0;
+    for (int k = 0; k < 40000; ++k) {
+      const glm::dvec2 q{0.37 * (k % 200) / 200.0, 0.41 * (k / 200) / 200.0};
+      const double a = pane_detail(s, 1, q, ft).thickness_factor - 1, b = pane_detail(s, 1, q + lag, ft).thickness_factor - 1;
+      sxy += a * b;
+      sxx += a * a;
+      syy += b * b;
+    }
+    return sxy / std::sqrt(sxx * syy);
+  };
+  EXPECT_GT(correlation({0.005, 0}), 0.9);
+  EXPECT_LT(std::abs(correlation({0, 0.005})), 0.3);
+  double lo = 1, hi = 1;
+  for (int k = 0; k < 10000; ++k) {
+    const double f = pane_detail(s, 1, {0.001 * k, 0.0007 * k}, ft).thickness_factor;
+    lo = std::min(lo, f);
+    hi = std::max(hi, f);
+  }
+  EXPECT_GE(lo, 0.95);
+  EXPECT_LE(hi, 1.05);
+  EXPECT_GT(hi - lo, 0.05);
+  // Pixels wider than a cord see the mean thickness: the streaks fade (φ_s = 1/(1 + (|B| ω)²)).
+  UvFootprint far;
+  far.dx = {0.03, 0};
+  double worst = 0;
+  for (int k = 0; k < 10000; ++k)
+    worst = std::max(worst, std::abs(pane_detail(s, 1, {0.001 * k, 0.0007 * k}, far, ft).thickness_factor - 1));
+  EXPECT_LT(worst, 0.05 / (1 + 100.0));
+}
+
+TEST(RenderCpu, GlassTextureComesFromTheGlassUnlessFloatOrTurnedOff) {
+  const Glass& cobalt = find_glass("cobalt-blue");
+  ASSERT_TRUE(cobalt.texture.any());
+  EXPECT_GT(effective_texture(cobalt, true, {}).seeds_per_dm2, 0.0);
+  EXPECT_FALSE(effective_texture(cobalt, false, {}).any());
+  EXPECT_FALSE(effective_texture(find_glass("clear-float"), true, {0.2, 0.05, 8}).any());  // float glass is flat
+  const GlassTexture t = effective_texture(cobalt, false, {0.2, 0.05, 10});  // the AntiqueDetail knob
+  EXPECT_EQ(t.thickness_variation, 0.2);
+  EXPECT_EQ(t.hammer_rad, 0.05);
+  EXPECT_EQ(t.cell_mm, 100.0);
+  EXPECT_EQ(t.seeds_per_dm2, 0.0);
+  Scene s = two_panes(8);
+  s.fidelity.texture = true;
+  const RenderFeatures f = render_features(s, {});
+  EXPECT_TRUE(f.thickness_noise && f.ripple && f.streaks && f.seeds);
+  EXPECT_EQ(shader_defines(f), "#define VITRAIL_SKY 1\n#define VITRAIL_CAMES 1\n#define VITRAIL_LOBE 1\n"
+                               "#define VITRAIL_THICKNESS_NOISE 1\n#define VITRAIL_RIPPLE 1\n#define VITRAIL_STREAKS 1\n"
+                               "#define VITRAIL_SEEDS 1\n");
+  const SceneOptics optics(s, WavelengthGrid::rgb(), OpticsModel::full);
+  const FrameLighting light = frame_lighting(optics, daylight(180, 30), visibility(2, 1, 8000));
+  EXPECT_FLOAT_EQ(light.panes[0].noise_frequency, 1000.f / 90.f);  // cobalt-blue.toml: cell_mm = 90
+  EXPECT_FLOAT_EQ(light.panes[0].seed_cells, static_cast<float>(std::sqrt(2 * 300.0)));  // 3 per dm²
+  EXPECT_GT(light.panes[0].streak_amplitude, 0.f);
+  // Bad textures name the file, line and key.
+  const std::string base = "name = \"x\"\n[absorption]\nbackground_per_mm = 0.01\n[texture]\n";
+  EXPECT_NO_THROW(parse_glass_toml(base + "seeds_per_dm2 = 4\n", "x.toml"));
+  try {
+    parse_glass_toml(base + "seeds_per_dm3 = 4\n", "x.toml");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("x.toml:5:1: texture.seeds_per_dm3: unknown key"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_glass_toml(base + "seeds_per_dm2 = 100\nseed_radius_mm = 3\n", "x.toml"), InputError);  // does not fit
+  EXPECT_THROW(parse_glass_toml(base + "hammer_rad = 0.5\n", "x.toml"), InputError);
+}
+
+TEST(RenderCpu, TextureKeepsEachPanesMeanLight) {
+  // The texture redistributes and modulates, it does not brighten or darken a pane on average: the pane
+  // means with the bundled glasses' texture against without (lobe off, so only the texture differs),
+  // the camera close enough (1.2 m, 2 mm pixels) that the seeds are resolved.
+  Scene plain = two_panes(8);
+  plain.camera.position = plain.windows[0].center - 1.2 * plain.windows[0].frame.n;
+  Scene textured = plain;
+  textured.fidelity.texture = true;
+  const CameraModel cam = CameraModel::from(plain.camera, 480, 360);
+  const Daylight day = daylight(180, 30);
+  const SceneOptics a(plain, WavelengthGrid::sampled(16), OpticsModel::full), b(textured, WavelengthGrid::sampled(16), OpticsModel::full);
+  RenderFeatures no_lobe = render_features(textured, {});
+  no_lobe.lobe = false;
+  const std::vector<PaneStatistics> on = pane_statistics(
+      render_cpu(textured, cam, frame_lighting(b, day, visibility(2, 1, 8000)), no_lobe), 2);
+  RenderFeatures plain_no_lobe = render_features(plain, {});
+  plain_no_lobe.lobe = false;
+  const std::vector<PaneStatistics> off_nl =
+      pane_statistics(render_cpu(plain, cam, frame_lighting(a, day, visibility(2, 1, 8000)), plain_no_lobe), 2);
+  for (std::size_t p = 0; p < 2; ++p) {
+    const double ratio = on[p].mean_luminance / off_nl[p].mean_luminance;
+    std::printf("pane %zu (%s): textured / plain mean luminance %.4f\n", p, plain.panes[p].glass.c_str(), ratio);
+    EXPECT_NEAR(ratio, 1.0, 0.01) << "pane " << p;  // measured 1.0007 and 0.9990
+  }
+}
+
+TEST(RenderCpu, HighlightFollowsTheEyeAsTheLobeSays) {
+  // The seed paper's Figure 1 point: a pane's brightness changes with the eye position. The pixel at a
+  // pane's centre, seen from eyes along and off the transmitted sun direction L′, against
+  // E T [(N·L) k_d/π + (N·L)(1 − k_d)(n + 2)/(2π) max(0, V·L′)ⁿ] + sky (full model), with pow().
+  const Scene base = two_panes(8);
+  const Daylight day = daylight(180, 30);
+  const SceneOptics optics(base, WavelengthGrid::sampled(16), OpticsModel::full);
+  const FrameLighting light = frame_lighting(optics, day, visibility(2, 1, 8000));
+  const PaneShading& sh = light.panes[0];  // cobalt blue, n = 60
+  const glm::dvec3 centre = at(base, -0.5, 0.0);
+  std::vector<double> seen;
+  for (double off : {0.0, 0.15, 0.3, 0.6, 1.2}) {  // metres sideways from the lobe's axis, 4 m from the pane
+    Scene s = base;
+    s.camera.position = centre + 4.0 * light.lprime + glm::dvec3{off, 0, 0};
+    s.camera.look_at = centre;
+    const CameraModel cam = CameraModel::from(s.camera, 33, 33);
+    const RenderedFrame f = render_cpu(s, cam, light, all_features());
+    ASSERT_EQ(f.surface[f.index(16, 16)], 0);
+    const glm::dvec3 v = glm::normalize(s.camera.position - centre);
+    const double cos_i = glm::dot(s.windows[0].frame.n, day.sun);
+    const double n = find_glass("cobalt-blue").scatter_exponent, kd = find_glass("cobalt-blue").diffuse_fraction;
+    const double weight = cos_i * kd / kPi + cos_i * (1 - kd) * (n + 2) / (2 * kPi) * std::pow(std::max(0.0, glm::dot(v, light.lprime)), n);
+    const double expected = kMaxLuminousEfficacy * (sh.direct[1] * weight + sh.sky[1]);
+    EXPECT_NEAR(f.luminance[f.index(16, 16)] / expected, 1.0, 1e-5) << "offset " << off;
+    seen.push_back(f.luminance[f.index(16, 16)]);
+  }
+  for (std::size_t k = 1; k < seen.size(); ++k) EXPECT_LT(seen[k], seen[k - 1]);  // dimmer off the axis
+  EXPECT_GT(seen.front() / seen.back(), 5.0);  // the highlight is a visible change, not a rounding one
 }
 
 }  // namespace

@@ -66,9 +66,10 @@ TEST(WindowGeometry, CameraPixelCentresAgreeWithTheViewProjection) {
   EXPECT_THROW(CameraModel::from(Camera{{1, 1, 1}, {1, 1, 1}, 60}, 4, 4), InputError);
 }
 
-// What the rasteriser covers at window-local q, from the GPU geometry: a came triangle (a joint only
-// inside its disk) wins over a pane triangle.
-std::int32_t rasterised(const WindowGeometry& g, glm::dvec2 q) {
+// What the rasteriser covers at window-local q, from the GPU geometry: a pane triangle wins over a came
+// triangle (a joint only inside its disk), and glass.frag makes a pane fragment lead within half the
+// came width `half_came` of the pane's own outline (its border_distance loop).
+std::int32_t rasterised(const Scene& s, const WindowGeometry& g, glm::dvec2 q, double half_came) {
   const auto covers = [&](const std::vector<std::uint32_t>& idx, std::size_t t) {
     glm::dvec2 p[3];
     for (int k = 0; k < 3; ++k) p[k] = {g.vertices[idx[t + k]].uv[0], g.vertices[idx[t + k]].uv[1]};
@@ -76,13 +77,17 @@ std::int32_t rasterised(const WindowGeometry& g, glm::dvec2 q) {
     const double s0 = side(p[0], p[1]), s1 = side(p[1], p[2]), s2 = side(p[2], p[0]);
     return (s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0);
   };
+  for (std::size_t t = 0; t < g.pane_indices.size(); t += 3) {
+    if (!covers(g.pane_indices, t)) continue;
+    const std::int32_t pane = g.vertices[g.pane_indices[t]].surface;
+    glm::dvec2 grad;
+    return border_distance(s.panes[static_cast<std::size_t>(pane)].polygon, q, grad) < half_came ? kCameSurface : pane;
+  }
   for (std::size_t t = 0; t < g.came_indices.size(); t += 3) {
     const RenderVertex& v = g.vertices[g.came_indices[t]];
     if (covers(g.came_indices, t) && (v.cap[2] == 0 || glm::length(q - glm::dvec2{v.cap[0], v.cap[1]}) < v.cap[2]))
       return kCameSurface;
   }
-  for (std::size_t t = 0; t < g.pane_indices.size(); t += 3)
-    if (covers(g.pane_indices, t)) return g.vertices[g.pane_indices[t]].surface;
   return kEnclosureSurface;
 }
 
@@ -106,7 +111,7 @@ TEST(WindowGeometry, GpuGeometryCoversWhatTheRayCasterSees) {
       }
       if (margin < 1e-6) continue;
       ++tested;
-      if (rasterised(g, q) != tracer.trace(cam, glm::normalize(at(s, u, v) - cam.position)).surface) ++mismatches;
+      if (rasterised(s, g, q, 0.03) != tracer.trace(cam, glm::normalize(at(s, u, v) - cam.position)).surface) ++mismatches;
     }
   }
   EXPECT_GT(tested, 70000);
