@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/charts.h"
+#include "core/spectrum.h"
 
 namespace vitrail::app::chart {
 
@@ -119,7 +120,105 @@ inline std::vector<double> hour_ticks(double lo, double hi, double px_per_h) {
   return ticks;
 }
 
-inline const char* const kPalette[10] = {"#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f",
-                                  "#edc948", "#b07aa1", "#ff9da7", "#9c755f", "#bab0ac"};  // Tableau 10
+// ---- SVG pieces ------------------------------------------------------------------------------
+
+// The XML declaration, the root element of a w × h px SVG 1.1 document (its viewBox may start left of or
+// above 0 when labels need the room: vx, vy), its title, a white page.
+inline std::string svg_open(int w, int h, const std::string& title, int vx = 0, int vy = 0) {
+  const std::string ws = std::to_string(w), hs = std::to_string(h), xs = std::to_string(vx), ys = std::to_string(vy);
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
+         "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + ws + "\" height=\"" + hs +
+         "\" viewBox=\"" + xs + " " + ys + " " + ws + " " + hs + "\" font-family=\"sans-serif\">\n<title>" +
+         xml_escape(title) + "</title>\n<rect x=\"" + xs + "\" y=\"" + ys + "\" width=\"" + ws + "\" height=\"" + hs +
+         "\" fill=\"white\"/>\n";
+}
+
+inline std::string svg_line(double x1, double y1, double x2, double y2, const std::string& attributes) {
+  return "<line x1=\"" + num(x1) + "\" y1=\"" + num(y1) + "\" x2=\"" + num(x2) + "\" y2=\"" + num(y2) + "\" " +
+         attributes + "/>\n";
+}
+
+// `body` is markup: the caller escapes what it puts there.
+inline std::string svg_text(double x, double y, const std::string& attributes, const std::string& body) {
+  return "<text x=\"" + num(x) + "\" y=\"" + num(y) + "\" " + attributes + ">" + body + "</text>\n";
+}
+
+// The advance width of `text` in px at `font_px`, for placing SVG labels without a font at hand: the
+// Helvetica (Adobe Core 14 AFM) widths of ASCII in 1/1000 em, narrow glyphs (i, j, l, ') at least
+// 250, times 1.15 (times 1.12 more for bold), because the sans-serif a viewer picks is wider (DejaVu
+// Sans, Debian's default). Against librsvg's drawn widths of the bundled scenes' labels: 1-13 % wide
+// at 11 px, 3-8 % wide in bold at 12 px (docs/timelapse-charts.md). Any other UTF-8 character counts
+// 0.65 em. On the wide side, so that boxes that do not overlap here do not overlap drawn.
+inline double text_width_px(const std::string& text, double font_px, bool bold = false) {
+  static constexpr short kHelvetica[95] = {
+      278, 278, 355, 556, 556, 889, 667, 191, 333, 333, 389, 584, 278, 333, 278, 278,  // ' ' .. '/'
+      556, 556, 556, 556, 556, 556, 556, 556, 556, 556, 278, 278, 584, 584, 584, 556,  // '0' .. '?'
+      1015, 667, 667, 722, 722, 667, 611, 778, 722, 278, 500, 667, 556, 833, 722, 778,  // '@' .. 'O'
+      667, 778, 722, 667, 611, 722, 667, 944, 667, 667, 611, 278, 278, 278, 469, 556,  // 'P' .. '_'
+      333, 556, 556, 500, 556, 556, 278, 556, 556, 222, 222, 500, 222, 833, 556, 556,  // '`' .. 'o'
+      556, 556, 333, 500, 278, 556, 500, 722, 500, 500, 500, 334, 260, 334, 584};      // 'p' .. '~'
+  double em = 0;
+  for (const char ch : text) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (u >= 32 && u < 127) em += std::max<short>(kHelvetica[u - 32], 250) / 1000.0;
+    else if ((u & 0xC0) != 0x80) em += 0.65;  // the lead byte of a multi-byte character (or a control)
+  }
+  return em * 1.15 * (bold ? 1.12 : 1.0) * font_px;
+}
+
+// A box in SVG px, y down.
+struct Box {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool overlaps(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+};
+
+// ---- glass colours on the charts -----------------------------------------------------------------
+
+// The colour a glass's line is drawn in: its transmitted colour under D65 (encoded sRGB) with the CIE
+// L* moved into [kLineMinL, kLineMaxL] and, where the lighter colour leaves the sRGB gamut, the chroma
+// reduced (bisection) until it fits; hue angle kept. Cobalt blue or copper ruby transmit L* ≈ 25-40,
+// near-black on a dark panel; a clear glass L* ≈ 97, near-white on white: in this band every glass
+// stands out from the dark panel background (kPanelBackground, L* ≈ 17) by at least 40 in L*.
+inline constexpr double kLineMinL = 58, kLineMaxL = 90;
+inline constexpr const char* kPanelBackground = "#2b2b30";
+
+inline Rgb chart_line_colour(const Rgb& glass_srgb) {
+  const auto decode = [](double v) {
+    v = std::clamp(std::isfinite(v) ? v : 0.0, 0.0, 1.0);
+    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+  };
+  const Xyz white = linear_srgb_to_xyz({1, 1, 1});
+  const Lab lab = xyz_to_lab(linear_srgb_to_xyz({decode(glass_srgb.r), decode(glass_srgb.g), decode(glass_srgb.b)}), white);
+  const double l = std::clamp(lab.l, kLineMinL, kLineMaxL);
+  // CIE 1976 L*a*b* → XYZ (the inverse of xyz_to_lab) → linear sRGB.
+  const auto linear = [&](double k) {
+    const double fy = (l + 16) / 116, fx = fy + k * lab.a / 500, fz = fy - k * lab.b / 200;
+    const auto finv = [](double f) { return f > 6.0 / 29 ? f * f * f : 3 * (6.0 / 29) * (6.0 / 29) * (f - 4.0 / 29); };
+    return xyz_to_linear_srgb({white.x * finv(fx), white.y * finv(fy), white.z * finv(fz)});
+  };
+  const auto in_gamut = [](const Rgb& c) {
+    constexpr double e = 1e-9;
+    return c.r >= -e && c.g >= -e && c.b >= -e && c.r <= 1 + e && c.g <= 1 + e && c.b <= 1 + e;
+  };
+  double k = 1;
+  if (!in_gamut(linear(1))) {
+    double lo = 0, hi = 1;  // linear(0) is a grey of lightness l: always in gamut
+    for (int i = 0; i < 40; ++i) (in_gamut(linear(0.5 * (lo + hi))) ? lo : hi) = 0.5 * (lo + hi);
+    k = lo;
+  }
+  const Rgb c = linear(k);
+  return {srgb_encode(c.r), srgb_encode(c.g), srgb_encode(c.b)};
+}
+
+// "#rrggbb" of an encoded sRGB colour, lower case, without the C library's printf.
+inline std::string hex_colour(const Rgb& c) {
+  static constexpr char kDigits[] = "0123456789abcdef";
+  std::string out = "#";
+  for (const double v : {c.r, c.g, c.b}) {
+    const long byte = std::lround(std::clamp(std::isfinite(v) ? v : 0.0, 0.0, 1.0) * 255);
+    out += kDigits[byte / 16], out += kDigits[byte % 16];
+  }
+  return out;
+}
 
 }  // namespace vitrail::app::chart

@@ -17,193 +17,101 @@ namespace vitrail::app {
 
 using namespace chart;
 
+// ---- sunpath.svg ------------------------------------------------------------------------------
+
 namespace {
 
-// ---- SVG pieces ------------------------------------------------------------------------------
+constexpr double kSunCX = 380, kSunCY = 380, kSunR = 260;  // 120 px each side for the facing labels
 
-// The XML declaration, the root element of a w × h px SVG 1.1 document, its title, a white page.
-std::string svg_open(int w, int h, const std::string& title) {
-  const std::string ws = std::to_string(w), hs = std::to_string(h);
-  return "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
-         "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + ws + "\" height=\"" + hs +
-         "\" viewBox=\"0 0 " + ws + " " + hs + "\" font-family=\"sans-serif\">\n<title>" + xml_escape(title) +
-         "</title>\n<rect x=\"0\" y=\"0\" width=\"" + ws + "\" height=\"" + hs + "\" fill=\"white\"/>\n";
+std::pair<double, double> polar_point(double az, double el, double extra) {
+  double sn = 0, co = 0;
+  GeographicLib::Math::sincosd(az, sn, co);
+  const double r = kSunR * (90.0 - std::clamp(el, 0.0, 90.0)) / 90.0 + extra;
+  return {kSunCX + r * sn, kSunCY - r * co};
 }
 
-std::string svg_line(double x1, double y1, double x2, double y2, const std::string& attributes) {
-  return "<line x1=\"" + num(x1) + "\" y1=\"" + num(y1) + "\" x2=\"" + num(x2) + "\" y2=\"" + num(y2) + "\" " +
-         attributes + "/>\n";
-}
-
-// `body` is markup: the caller escapes what it puts there.
-std::string svg_text(double x, double y, const std::string& attributes, const std::string& body) {
-  return "<text x=\"" + num(x) + "\" y=\"" + num(y) + "\" " + attributes + ">" + body + "</text>\n";
-}
-
-// ---- panes.svg --------------------------------------------------------------------------------
-
-struct Series {
-  std::string label;
-  std::vector<double> values;
-};
-
-std::vector<Series> curves(const std::vector<PaneCurve>& panes, std::size_t n) {
-  std::vector<Series> out;
-  if (panes.size() <= kMaxPaneCurves) {
-    for (const PaneCurve& p : panes) {
-      Series s{p.id + (p.glass.empty() ? "" : " (" + p.glass + ")"), {}};
-      for (double v : p.luminance_cd_m2) s.values.push_back(light(v));
-      out.push_back(std::move(s));
-    }
-    return out;
-  }
-  std::map<std::pair<std::string, std::string>, std::size_t> index;  // lookup only; order is first seen
-  std::vector<std::size_t> members;
-  for (const PaneCurve& p : panes) {
-    const auto [it, added] = index.try_emplace({p.window, p.glass}, out.size());
-    if (added) {
-      out.push_back({p.window + " / " + p.glass, std::vector<double>(n, 0.0)});
-      members.push_back(0);
-    }
-    ++members[it->second];
-    for (std::size_t i = 0; i < n; ++i) out[it->second].values[i] += light(p.luminance_cd_m2[i]);
-  }
-  for (std::size_t g = 0; g < out.size(); ++g) {
-    for (double& v : out[g].values) v /= static_cast<double>(members[g]);
-    out[g].label += " (" + std::to_string(members[g]) + (members[g] == 1 ? " pane)" : " panes)");
+// The compass labels (N, 30°, …) at 16 px past the rim and the title: what a facing label must clear.
+std::vector<Box> fixed_label_boxes() {
+  std::vector<Box> out{{0, 0, 760, 50}};
+  for (int az = 0; az < 360; az += 30) {
+    const bool cardinal = az % 90 == 0;
+    const double font = cardinal ? 13 : 10;
+    const double w = text_width_px(cardinal ? std::string(1, "NESW"[az / 90]) : std::to_string(az) + "°", font);
+    const auto p = polar_point(az, 0, 16);
+    out.push_back({p.first - w / 2, p.second + 4 - 0.8 * font, p.first + w / 2, p.second + 4 + 0.25 * font});
   }
   return out;
 }
 
-struct YAxis {
-  bool log = false;
-  double lo = 0.0, hi = 1.0;  // cd/m², or decades when log
-  bool any_light = false;
-  double fraction(double v) const {
-    if (!log) return std::clamp((v - lo) / (hi - lo), 0.0, 1.0);
-    return v > 0.0 ? std::clamp((std::log10(v) - lo) / (hi - lo), 0.0, 1.0) : 0.0;
-  }
-};
-
-YAxis y_axis(const std::vector<Series>& series) {
-  double lo = INFINITY, hi = 0.0;
-  for (const Series& s : series) {
-    for (double v : s.values) {
-      if (v > 0.0) lo = std::min(lo, v), hi = std::max(hi, v);
-    }
-  }
-  YAxis a;
-  if (!(hi > 0.0)) return a;
-  a.any_light = true;
-  if (hi / lo > 1e3) {
-    a.log = true;
-    a.lo = std::floor(std::log10(lo));
-    a.hi = std::max(std::ceil(std::log10(hi)), a.lo + 1.0);
-  } else {
-    const double step = nice_step(hi / 5.0);
-    a.hi = std::ceil(hi / step) * step;
-  }
-  return a;
-}
-
 }  // namespace
 
-std::string panes_svg(const ChartContext& c, const std::vector<PaneCurve>& panes) {
-  check_lengths(c, panes);
-  constexpr double L = 80, R = 700, T = 70, B = 470;  // the plot; the legend is right of R
-  const std::vector<Series> series = curves(panes, c.hours.size());
-  const YAxis y = y_axis(series);
-  const auto [x_lo, x_hi] = hour_span(c);
-  auto px = [&](double h) { return L + (h - x_lo) / (x_hi - x_lo) * (R - L); };
-  auto py = [&](double v) { return B - y.fraction(v) * (B - T); };
-
-  std::string s = svg_open(960, 540, "Pane luminance, " + context_line(c));
-  s += svg_text(L, 26, "font-size=\"16\"", "Pane luminance over the day: " + xml_escape(context_line(c)));
-  std::string note = panes.size() <= kMaxPaneCurves
-                         ? std::to_string(panes.size()) + (panes.size() == 1 ? " pane" : " panes")
-                         : std::to_string(panes.size()) + " panes as " + std::to_string(series.size()) +
-                               " (window / glass) groups, mean of each";
-  if (!day_note(c).empty()) note += "; " + day_note(c);
-  s += svg_text(L, 44, "font-size=\"11\" fill=\"#444\"", xml_escape(note));
-
-  for (const double h : hour_ticks(x_lo, x_hi, (R - L) / (x_hi - x_lo))) {
-    s += svg_line(px(h), T, px(h), B, "stroke=\"#e4e4e4\"");
-    s += svg_text(px(h), B + 16, "font-size=\"11\" text-anchor=\"middle\"", num(h, 0));
+std::vector<FacingLabel> sunpath_labels(const std::vector<WindowFacing>& windows) {
+  // One label per facing rounded to the degree printed, in order of azimuth (then of the windows).
+  std::vector<std::pair<long, std::string>> facings;
+  for (const WindowFacing& w : windows) {
+    if (!std::isfinite(w.azimuth_deg)) continue;
+    double az = GeographicLib::Math::AngNormalize(w.azimuth_deg);
+    if (az < 0) az += 360.0;
+    facings.push_back({std::lround(az) % 360, w.name});
   }
-  auto y_tick = [&](double frac, const std::string& label) {
-    const double yy = B - frac * (B - T);
-    s += svg_line(L, yy, R, yy, "stroke=\"#e4e4e4\"");
-    s += svg_text(L - 6, yy + 4, "font-size=\"11\" text-anchor=\"end\"", label);
-  };
-  if (y.log) {
-    for (double d = y.lo; d <= y.hi + 1e-9; d += 1.0) {
-      y_tick((d - y.lo) / (y.hi - y.lo), "10<tspan dy=\"-5\" font-size=\"8\">" + num(d, 0) + "</tspan>");
+  std::stable_sort(facings.begin(), facings.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<FacingLabel> labels;
+  for (std::size_t i = 0; i < facings.size();) {
+    std::size_t j = i;
+    while (j < facings.size() && facings[j].first == facings[i].first) ++j;
+    FacingLabel l;
+    l.azimuth_deg = static_cast<double>(facings[i].first);
+    const std::string deg = std::to_string(facings[i].first) + "°";
+    if (j - i == 1) {
+      l.lines = {facings[i].second + " (" + deg + ")"};
+    } else {
+      l.lines = {deg + ":"};
+      for (std::size_t k = i; k < j; ++k) l.lines.push_back(facings[k].second);
     }
-  } else {
-    const double ystep = nice_step((y.hi - y.lo) / 5.0);
-    const int decimals = ystep >= 1.0 ? 0 : static_cast<int>(-std::floor(std::log10(ystep)));
-    const auto n = static_cast<int>(std::lround((y.hi - y.lo) / ystep));
-    for (int k = 0; k <= n; ++k) {
-      const double v = y.lo + k * ystep;
-      y_tick((v - y.lo) / (y.hi - y.lo), ystep >= 1e5 ? general(v) : num(v, decimals));
-    }
-  }
-  s += "<rect class=\"plot\" x=\"80\" y=\"70\" width=\"620\" height=\"400\" fill=\"none\" stroke=\"#333\"/>\n";
-  s += svg_text((L + R) / 2, B + 40, "font-size=\"12\" text-anchor=\"middle\"", "local time (h, " + xml_escape(c.zone) + ")");
-  s += svg_text(18, (T + B) / 2, "font-size=\"12\" text-anchor=\"middle\" transform=\"rotate(-90 18 270)\"",
-                std::string("luminance (cd/m²") + (y.log ? ", log scale" : "") + ")");
-
-  const std::pair<const char*, std::optional<double>> events[3] = {
-      {"sunrise", c.sunrise_h}, {"transit", c.transit_h}, {"sunset", c.sunset_h}};
-  for (const auto& [name, hour] : events) {
-    if (!hour || !std::isfinite(*hour)) continue;
-    s += svg_line(px(*hour), T, px(*hour), B, "class=\"event " + std::string(name) + "\" stroke=\"#555\" stroke-dasharray=\"5 4\"");
-    s += svg_text(px(*hour), T - 6, "font-size=\"10\" text-anchor=\"middle\"", name + (" " + clock(*hour)));
+    labels.push_back(std::move(l));
+    i = j;
   }
 
-  const std::size_t legend_rows = static_cast<std::size_t>((B - T) / 14.0) - 1;
-  for (std::size_t i = 0; i < series.size(); ++i) {
-    const char* dash = i / 10 % 3 == 1 ? " stroke-dasharray=\"6 3\"" : i / 10 % 3 == 2 ? " stroke-dasharray=\"2 2\"" : "";
-    const std::string stroke = "stroke=\"" + std::string(kPalette[i % 10]) + "\"" + dash;
-    std::string points;
-    for (std::size_t k = 0; k < c.hours.size(); ++k) {
-      if (!std::isfinite(c.hours[k])) continue;
-      if (!points.empty()) points += ' ';
-      points += num(px(c.hours[k])) + "," + num(py(series[i].values[k]));
+  constexpr double font = 11, line_h = 13, pad = 2;
+  std::vector<Box> taken = fixed_label_boxes();
+  for (FacingLabel& l : labels) {
+    double w = 0;
+    for (const std::string& line : l.lines) w = std::max(w, text_width_px(line, font));
+    const double h = line_h * static_cast<double>(l.lines.size() - 1) + font;
+    double sn = 0, co = 0;
+    GeographicLib::Math::sincosd(l.azimuth_deg, sn, co);
+    l.text_anchor = sn > 0.3 ? "start" : sn < -0.3 ? "end" : "middle";
+    for (int k = 0; k < 400; ++k) {
+      const auto p = polar_point(l.azimuth_deg, 0, 34 + 4.0 * k);
+      // The block grows away from the circle: upward above it, downward below it, centred at the sides.
+      const double top = co > 0.3 ? p.second + 4 - h : co < -0.3 ? p.second - 6 : p.second - h / 2;
+      const double left = l.text_anchor == "start" ? p.first : l.text_anchor == "end" ? p.first - w : p.first - w / 2;
+      const Box box{left - pad, top - pad, left + w + pad, top + h + pad};
+      l.anchor_x = p.first, l.anchor_y = top + 0.8 * font;
+      l.x0 = box.x0, l.y0 = box.y0, l.x1 = box.x1, l.y1 = box.y1;
+      l.moved = k > 0;
+      if (std::none_of(taken.begin(), taken.end(), [&](const Box& b) { return b.overlaps(box); })) break;
     }
-    if (!points.empty()) {
-      s += "<polyline class=\"curve\" fill=\"none\" " + stroke + " stroke-width=\"1.5\" points=\"" + points + "\"/>\n";
-    }
-    const double ly = T + 8 + 14.0 * static_cast<double>(i);
-    if (i < legend_rows || (i == legend_rows && series.size() == legend_rows + 1)) {
-      s += svg_line(R + 12, ly, R + 36, ly, stroke + " stroke-width=\"2\"");
-      s += svg_text(R + 42, ly + 4, "font-size=\"10\"", xml_escape(shorten(series[i].label, 40)));
-    } else if (i == legend_rows) {
-      s += svg_text(R + 12, ly + 4, "font-size=\"10\"", "… and " + std::to_string(series.size() - legend_rows) + " more");
-    }
+    taken.push_back({l.x0, l.y0, l.x1, l.y1});
   }
-  if (!y.any_light) {
-    s += svg_text((L + R) / 2, (T + B) / 2, "font-size=\"20\" fill=\"#888\" text-anchor=\"middle\"",
-                  c.hours.empty() ? "no light (no instants)" : "no light");
-  }
-  return s + "</svg>\n";
+  return labels;
 }
 
-// ---- sunpath.svg ------------------------------------------------------------------------------
-
 std::string sunpath_svg(const ChartContext& c, const std::vector<SunSample>& sun, const std::vector<WindowFacing>& windows) {
-  constexpr double CX = 380, CY = 380, R = 260;  // 120 px each side for the facing labels
-  auto at = [&](double az, double el, double extra = 0.0) {
-    double sn = 0, co = 0;
-    GeographicLib::Math::sincosd(az, sn, co);
-    const double r = R * (90.0 - std::clamp(el, 0.0, 90.0)) / 90.0 + extra;
-    return std::pair<double, double>{CX + r * sn, CY - r * co};
-  };
+  constexpr double CX = kSunCX, CY = kSunCY, R = kSunR;
+  auto at = [&](double az, double el, double extra = 0.0) { return polar_point(az, el, extra); };
   auto valid = [](const SunSample& p) {
     return std::isfinite(p.hour) && std::isfinite(p.azimuth_deg) && std::isfinite(p.elevation_deg);
   };
 
-  std::string s = svg_open(760, 700, "Sun path, " + context_line(c));
+  // The page: 760 x 700, grown to hold every facing label.
+  const std::vector<FacingLabel> labels = sunpath_labels(windows);
+  double vx0 = 0, vy0 = 0, vx1 = 760, vy1 = 700;
+  for (const FacingLabel& l : labels) {
+    vx0 = std::min(vx0, l.x0 - 8), vy0 = std::min(vy0, l.y0 - 8), vx1 = std::max(vx1, l.x1 + 8), vy1 = std::max(vy1, l.y1 + 8);
+  }
+  const int ox = static_cast<int>(std::floor(vx0)), oy = static_cast<int>(std::floor(vy0));
+  std::string s = svg_open(static_cast<int>(std::ceil(vx1)) - ox, static_cast<int>(std::ceil(vy1)) - oy, "Sun path, " + context_line(c), ox, oy);
   s += svg_text(20, 26, "font-size=\"16\"", "Sun path: " + xml_escape(context_line(c)));
   std::string note = "azimuth east of north, elevation in degrees (90° at the centre); local time (h)";
   if (!day_note(c).empty()) note = day_note(c) + "; " + note;
@@ -225,13 +133,22 @@ std::string sunpath_svg(const ChartContext& c, const std::vector<SunSample>& sun
     if (!std::isfinite(w.azimuth_deg)) continue;
     double az = GeographicLib::Math::AngNormalize(w.azimuth_deg);
     if (az < 0) az += 360.0;
-    const auto end = at(az, 0, 8), label = at(az, 0, 34);
-    const double east = label.first - CX;
+    const auto end = at(az, 0, 8);
     s += svg_line(CX, CY, end.first, end.second, "class=\"facing\" stroke=\"#b03060\" stroke-width=\"2\"");
-    s += svg_text(label.first, label.second + 4,
-                  std::string("class=\"facing-label\" font-size=\"11\" fill=\"#b03060\" text-anchor=\"") +
-                      (east > 0.3 * R ? "start" : east < -0.3 * R ? "end" : "middle") + "\"",
-                  xml_escape(w.name) + " (" + num(az, 0) + "°)");
+  }
+  for (const FacingLabel& l : labels) {
+    if (l.moved) {  // a dotted leader from the ray's end to the label pushed outward
+      const auto from = at(l.azimuth_deg, 0, 10);
+      const double dx = l.anchor_x - CX, dy = l.anchor_y - CY, d = std::hypot(dx, dy);
+      const auto to = at(l.azimuth_deg, 0, std::max(d - R - 14, 10.0));
+      s += svg_line(from.first, from.second, to.first, to.second, "class=\"facing-leader\" stroke=\"#b03060\" stroke-dasharray=\"1 2\"");
+    }
+    s += "<text class=\"facing-label\" x=\"" + num(l.anchor_x) + "\" y=\"" + num(l.anchor_y) +
+         "\" font-size=\"11\" fill=\"#b03060\" text-anchor=\"" + l.text_anchor + "\">";
+    for (std::size_t k = 0; k < l.lines.size(); ++k) {
+      s += k == 0 ? xml_escape(l.lines[k]) : "<tspan x=\"" + num(l.anchor_x) + "\" dy=\"13\">" + xml_escape(l.lines[k]) + "</tspan>";
+    }
+    s += "</text>\n";
   }
 
   // The path above the horizon, cut where it crosses: each crossing interpolated to elevation 0.

@@ -62,6 +62,12 @@ private:
   double speed_ = 10;
 };
 
+/// The GUI's font scale (ImGui's FontGlobalScale; the left and bottom panels grow with it): Ctrl +
+/// and Ctrl − step it by kFontScaleStep, kept within [kMinFontScale, kMaxFontScale]; Ctrl 0 resets 1.
+inline constexpr double kMinFontScale = 0.5, kMaxFontScale = 3.0, kFontScaleStep = 0.25;
+/// `scale` moved by `steps` steps, on the kFontScaleStep grid, clamped into the range.
+double step_font_scale(double scale, int steps);
+
 /// The keys the viewport answers to.
 enum class GuiKey { space, left, right, up, down, page_up, page_down };
 /// What a key does to the timeline: Space play/pause, ←/→ ∓1 min (10 min with Shift), ↑/↓ ±1 h,
@@ -146,13 +152,15 @@ struct Screenshot { std::string path; };                     ///< screenshot FIL
 struct Export { std::string dir; std::optional<int> step_min; };  ///< export DIR [STEP_MIN] (in the background)
 struct WaitExport {};                                        ///< wait-export (until the export ends)
 struct Quit {};                                              ///< quit
+/// font-scale X | font-scale + | font-scale -: sets or steps the GUI's font scale (Ctrl +/−)
+struct FontScale { std::optional<double> scale; int steps = 0; };
 }  // namespace action
 
 using Action = std::variant<action::SetTime, action::SetDate, action::SetDayOfYear, action::Step, action::Play, action::Key,
                             action::Speed, action::Scrub, action::Hover, action::Click, action::Unpin, action::Site,
                             action::FidelityPreset, action::Optics, action::Exposure, action::Orbit, action::Zoom,
                             action::ResetView, action::Wait, action::Screenshot, action::Export, action::WaitExport,
-                            action::Quit>;
+                            action::Quit, action::FontScale>;
 
 struct ScriptLine {
   int line = 0;       ///< 1-based line of the file

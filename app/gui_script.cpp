@@ -118,6 +118,11 @@ void GuiApp::run_script() {
             wait_export_ = true;
           } else if constexpr (std::is_same_v<T, a::Quit>) {
             quit_ = true;
+          } else if constexpr (std::is_same_v<T, a::FontScale>) {
+            set_font_scale(act.scale ? *act.scale : step_font_scale(font_scale_, act.steps));
+            char scale[32];
+            std::snprintf(scale, sizeof scale, "font scale %.2f", font_scale_);
+            extra = scale;
           }
         },
         line.action);
