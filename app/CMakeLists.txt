@@ -12,20 +12,23 @@ add_executable(vitrail
   cmd_illuminance.cpp
   cmd_occlusion.cpp
   sun_option.cpp
+  sky_option.cpp
+  scene_option.cpp
   cmd_render.cpp
   cmd_sun.cpp
   sun_batch.cpp
   timelapse.cpp
   cmd_timelapse.cpp
+  cmd_window.cpp
 )
 target_link_libraries(vitrail PRIVATE vitrail_core CLI11::CLI11 nlohmann_json::nlohmann_json vitrail_options)
 # Frame outputs (EXR through OpenEXR, PNG through stb), a library of its own so test_gpu can test them.
-find_package(OpenEXR CONFIG REQUIRED)
-add_library(vitrail_image_io STATIC image_io.cpp)
+vitrail_find_openexr()
+add_library(vitrail_image_io STATIC image_io.cpp raster.cpp)
 target_link_libraries(vitrail_image_io PUBLIC vitrail_core PRIVATE OpenEXR::OpenEXR vitrail_options)
 target_link_libraries(vitrail PRIVATE vitrail_image_io)
 # The time-lapse charts (SVG text, PNG through image_io's stb and temp-and-rename writer).
-add_library(vitrail_charts STATIC charts.cpp heatmap.cpp raster.cpp illuminance_plan.cpp)
+add_library(vitrail_charts STATIC charts.cpp panes_chart.cpp heatmap.cpp illuminance_plan.cpp)
 target_link_libraries(vitrail_charts PUBLIC vitrail_image_io PRIVATE vitrail_options)
 target_link_libraries(vitrail PRIVATE vitrail_charts)
 target_link_libraries(vitrail PRIVATE vitrail_gpu)

@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "app/scene_option.h"
 #include "app/commands.h"
 #include "core/civil_time.h"
 #include "core/error.h"
@@ -19,7 +20,7 @@ namespace vitrail::app {
 namespace {
 
 struct BenchOptions {
-  std::string scene;
+  SceneChoice scene;
   std::string time = "2026-06-21T15:00:00";
   double seconds = 0.5;
 };
@@ -42,7 +43,7 @@ double frame_ms(F&& draw, double seconds) {
 
 void run(const BenchOptions& o) {
   if (!(o.seconds > 0 && o.seconds <= 60)) throw InputError("--seconds must be in (0, 60]");
-  Scene scene = load_scene(o.scene.empty() ? default_scene_path() : std::filesystem::path(o.scene));
+  Scene scene = load_chosen_scene(o.scene);
   const Instant t = parse_iso8601(o.time, Zone::parse(scene.site.zone));
   const gpu::GlContext context = gpu::GlContext::headless();
   std::ostringstream out;
@@ -75,7 +76,7 @@ void add_bench_command(CLI::App& app) {
   CLI::App* bench = app.add_subcommand("bench", "Measure speed (see docs/performance.md)");
   bench->require_subcommand(1);
   CLI::App* render = bench->add_subcommand("render", "GPU frame times: presets × resolutions, against a pass-through shader");
-  render->add_option("scene", o->scene, "Scene file (default: the bundled St. Vitus scene)");
+  add_scene_options(*render, o->scene);
   render->add_option("--time", o->time, "Local instant of the measured frame")->capture_default_str();
   render->add_option("--seconds", o->seconds, "Measuring time per case")->capture_default_str();
   render->callback([o] { run(*o); });

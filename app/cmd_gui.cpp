@@ -3,20 +3,21 @@
 
 #include "app/commands.h"
 #include "app/gui.h"
+#include "app/scene_option.h"
 
 namespace vitrail::app {
 
 void add_gui_command(CLI::App& app) {
   auto o = std::make_shared<GuiOptions>();
   CLI::App* cmd = app.add_subcommand("gui", "Scrub the time of day and watch the windows change (GLFW + Dear ImGui)");
-  cmd->add_option("scene", o->scene, "Scene file (default: the bundled St. Vitus scene)");
+  add_scene_options(*cmd, o->scene, o->site);
   cmd->add_option("--time", o->time, "Start instant, ISO 8601 (local time of the scene's zone unless it has an offset); default now");
-  cmd->add_option("--site", o->site, "A bundled site id, or LAT,LON[,ELEVATION],ZONE, instead of the scene's site");
   cmd->add_option("--fidelity", o->fidelity, "draft, balanced or reference (default: the scene's)");
   cmd->add_option("--optics", o->optics, "paper or full")->capture_default_str();
   cmd->add_option("--exposure", o->exposure,
                   "auto-fixed (or auto: one EV100 for the day, metered from the glass in view), adapt[:SECONDS] (eye "
                   "adaptation, default 600 s of simulated time) or an EV100")->capture_default_str();
+  cmd->add_flag("--false-color", o->false_color, "Start with the viewport in false colour (log cd/m2 bands, a legend)");
   cmd->add_option("--width", o->width, "Window width, screen coordinates")->capture_default_str();
   cmd->add_option("--height", o->height, "Window height, screen coordinates")->capture_default_str();
   cmd->add_option("--screenshot", o->screenshot, "Save the whole window as PNG after the last frame");

@@ -6,9 +6,11 @@
 #include <optional>
 #include <sstream>
 
+#include "app/scene_option.h"
 #include "app/commands.h"
 #include "app/illuminance_plan.h"
 #include "app/image_io.h"
+#include "app/sky_option.h"
 #include "app/sun_option.h"
 #include "core/error.h"
 #include "core/frame.h"
@@ -23,11 +25,12 @@ namespace vitrail::app {
 namespace {
 
 struct IlluminanceOptions {
-  std::string scene;
+  SceneChoice scene;
   std::optional<std::string> time, sun, out;
   double grid = 0.5, height = 0.0;
   std::string format = "csv";
   int samples = 4;
+  SkyOptions sky;
 };
 
 std::string g6(double v) {
@@ -41,12 +44,14 @@ void run(const IlluminanceOptions& o) {
     throw InputError("--format '" + o.format + "': expected csv, png or exr");
   if (o.format != "csv" && !o.out) throw InputError("--format " + o.format + " needs --out FILE");
   if (o.samples < 1 || o.samples > 256) throw InputError("--samples must be 1..256 sun-disk directions");
-  const Scene scene = load_scene(o.scene.empty() ? default_scene_path() : std::filesystem::path(o.scene));
+  const Scene scene = load_chosen_scene(o.scene);
   if (!scene.interior)
     throw InputError(scene.file.string() + ": the scene has no [interior] mesh, so it has no floor to sample");
   const SunChoice chosen = choose_sun(scene, o.time, o.sun);
-  const FramePipeline pipeline(scene);
-  const Frame frame = pipeline.at(chosen.position);
+  FrameOptions fo;
+  fo.sky = o.sky.choice();
+  const FramePipeline pipeline(scene, fo);
+  const Frame frame = chosen.instant ? pipeline.at(*chosen.instant) : pipeline.at(chosen.position);
   const InteriorReference reference(scene);
   const SensorGrid grid(reference, floor_sensors(reference, o.grid, o.height));
   if (grid.sensors().empty()) throw InputError(scene.file.string() + ": no floor found under the sensor grid");
@@ -126,7 +131,7 @@ void run(const IlluminanceOptions& o) {
 void add_illuminance_command(CLI::App& app) {
   auto o = std::make_shared<IlluminanceOptions>();
   CLI::App* cmd = app.add_subcommand("illuminance", "The interior's floor in lux at one instant, on a grid of sensors");
-  cmd->add_option("scene", o->scene, "Scene file with an [interior] (default: the bundled St. Vitus scene)");
+  add_scene_options(*cmd, o->scene, "Scene file or bundled id, with an [interior] (default: st-vitus)");
   cmd->add_option("--time", o->time, "Instant, ISO 8601 (local time of the scene's zone unless it has an offset)");
   cmd->add_option("--sun", o->sun, "What-if sun position AZ,EL in degrees (east of north, elevation)");
   cmd->add_option("--grid", o->grid, "Sensor spacing, metres (0.05..50)")->capture_default_str();
@@ -134,6 +139,7 @@ void add_illuminance_command(CLI::App& app) {
   cmd->add_option("--format", o->format, "csv, png (false-colour plan) or exr")->capture_default_str();
   cmd->add_option("--samples", o->samples, "Directions over the sun's disk per sensor (1..256)")->capture_default_str();
   cmd->add_option("--out", o->out, "Output file (default for csv: standard output)");
+  add_sky_options(*cmd, o->sky);
   cmd->callback([o] { run(*o); });
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/scene_option.h"
 #include "core/requirements.h"
 #include "core/scene.h"
 
@@ -13,8 +14,27 @@ namespace vitrail::app {
 
 namespace {
 
-void run(const std::string& path) {
-  const Scene s = load_scene(path.empty() ? default_scene_path() : std::filesystem::path(path));
+// An SVG window: its file, what the import did, and each fill colour's glass with the CIEDE2000
+// between the fill and the glass's transmitted colour under D65.
+void print_design(std::ostream& out, const WindowDesign& d) {
+  char line[512];
+  std::snprintf(line, sizeof line, "    design %s: %d shapes, %d painted over, %d with holes cut, %d slivers dropped", d.file.filename().string().c_str(),
+                d.shapes, d.covered, d.holes_split, d.slivers);
+  out << line;
+  if (d.came_max_mm > 0) {
+    std::snprintf(line, sizeof line, "; strokes %.1f-%.1f mm", d.came_min_mm, d.came_max_mm);
+    out << line;
+  }
+  out << "\n";
+  for (const DesignColour& c : d.colours) {
+    std::snprintf(line, sizeof line, "      fill %-9s -> %-20s %-10s dE00 %5.1f  (%d panes)\n", c.fill.c_str(), c.glass.c_str(), c.source.c_str(),
+                  c.delta_e, c.panes);
+    out << line;
+  }
+}
+
+void run(const SceneChoice& choice) {
+  const Scene s = load_chosen_scene(choice);
   const SceneRequirements req = requirements(s);
   std::ostringstream out;
   char line[512];
@@ -28,6 +48,7 @@ void run(const std::string& path) {
     std::snprintf(line, sizeof line, "  %-24s %-7s facing %6.1f deg, tilt %5.1f deg, %3zu panes, cames %.0f mm\n", w.name.c_str(),
                   w.layout.c_str(), w.facing_azimuth_deg, w.tilt_deg, w.panes.size(), w.came_width_mm);
     out << line;
+    if (w.design) print_design(out, *w.design);
   }
   std::map<std::string, int> glasses;
   for (const Pane& p : s.panes) ++glasses[p.glass];
@@ -56,10 +77,10 @@ void run(const std::string& path) {
 }  // namespace
 
 void add_inspect_command(CLI::App& app) {
-  auto path = std::make_shared<std::string>();
+  auto choice = std::make_shared<SceneChoice>();
   CLI::App* cmd = app.add_subcommand("inspect", "What a scene holds, which models it requires and why, and their cost");
-  cmd->add_option("scene", *path, "Scene file (default: the bundled St. Vitus scene)");
-  cmd->callback([path] { run(*path); });
+  add_scene_options(*cmd, *choice);
+  cmd->callback([choice] { run(*choice); });
 }
 
 }  // namespace vitrail::app

@@ -7,7 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/scene_option.h"
 #include "app/commands.h"
+#include "app/sky_option.h"
 #include "app/sun_option.h"
 #include "core/civil_time.h"
 #include "core/error.h"
@@ -23,25 +25,26 @@ namespace vitrail::app {
 namespace {
 
 struct OcclusionOptions {
-  std::string scene;
+  SceneChoice scene;
   std::optional<std::string> time, sun;
   std::string format = "table";
+  SkyOptions sky;
 };
 
 void run(const OcclusionOptions& o) {
   if (o.format != "table" && o.format != "csv" && o.format != "json")
     throw InputError("--format '" + o.format + "': expected table, csv or json");
-  const Scene scene = load_scene(o.scene.empty() ? default_scene_path() : std::filesystem::path(o.scene));
+  const Scene scene = load_chosen_scene(o.scene);
   const SunChoice chosen = choose_sun(scene, o.time, o.sun);
   const double azimuth = chosen.position.azimuth_deg, elevation = chosen.position.elevation_deg,
                distance_au = chosen.position.earth_sun_distance_au;
   const Enu sun = chosen.position.sun;
   const std::string when = chosen.when;
   const Occlusion occlusion(scene);
-  std::optional<CieSky> sky;
-  if (scene.fidelity.sky == SkyModel::cie)
-    sky.emplace(cie_sky_type(scene.fidelity.sky_type), sun, clear_sky_diffuse_lux(90.0 - elevation, distance_au));
-  const std::vector<PaneVisibility> vis = occlusion.evaluate(sun, sky ? &*sky : nullptr);
+  const SkyChoice sky_choice = o.sky.choice();
+  const SkyConditions conditions = sky_conditions(sky_choice, scene.fidelity, chosen.position, chosen.instant);
+  (void)distance_au;
+  const std::vector<PaneVisibility> vis = occlusion.evaluate(sun, conditions.sky ? &*conditions.sky : nullptr);
   std::uint64_t rays = 0;
   for (const PaneVisibility& v : vis) rays += v.rays;
 
@@ -54,13 +57,17 @@ void run(const OcclusionOptions& o) {
     j["sun_azimuth"] = azimuth;
     j["sun_elevation"] = elevation;
     j["fidelity"] = scene.fidelity.to_string();
+    j["sky"] = sky_choice.to_string();
+    j["sky_model"] = conditions.model;
+    j["diffuse_horizontal_lux"] = conditions.diffuse_horizontal_lux;
     j["occluders"] = occlusion.has_occluders();
     j["shadow_rays"] = rays;
     nlohmann::ordered_json panes = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < vis.size(); ++i)
       panes.push_back({{"pane", scene.panes[i].id}, {"glass", scene.panes[i].glass}, {"sunlit_fraction", vis[i].sunlit_fraction},
                        {"sky_view", vis[i].sky_view}, {"incidence_deg", vis[i].incidence_deg},
-                       {"sky_illuminance_lux", vis[i].sky_illuminance_lux}});
+                       {"sky_illuminance_lux", vis[i].sky_illuminance_lux}, {"ground_view", vis[i].ground_view},
+                       {"ground_sun", vis[i].ground_sun}, {"ground_sky", vis[i].ground_sky}});
     j["panes"] = panes;
     out << j.dump(2) << "\n";
   } else if (o.format == "csv") {
@@ -92,10 +99,11 @@ void run(const OcclusionOptions& o) {
 void add_occlusion_command(CLI::App& app) {
   auto o = std::make_shared<OcclusionOptions>();
   CLI::App* cmd = app.add_subcommand("occlusion", "Per pane: sunlit fraction, sky view and incidence at one instant");
-  cmd->add_option("scene", o->scene, "Scene file (default: the bundled St. Vitus scene)");
+  add_scene_options(*cmd, o->scene);
   cmd->add_option("--time", o->time, "Instant, ISO 8601 (local time of the scene's zone unless it has an offset)");
   cmd->add_option("--sun", o->sun, "What-if sun position AZ,EL in degrees (east of north, elevation)");
   cmd->add_option("--format", o->format, "table, csv or json")->capture_default_str();
+  add_sky_options(*cmd, o->sky);
   cmd->callback([o] { run(*o); });
 }
 

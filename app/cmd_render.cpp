@@ -5,11 +5,14 @@
 #include <memory>
 #include <optional>
 
+#include "app/scene_option.h"
 #include "app/commands.h"
 #include "app/image_io.h"
+#include "app/sky_option.h"
 #include "core/civil_time.h"
 #include "core/error.h"
 #include "core/exposure.h"
+#include "core/false_color.h"
 #include "core/frame.h"
 #include "core/haze.h"
 #include "core/render_cpu.h"
@@ -24,26 +27,33 @@ namespace vitrail::app {
 namespace {
 
 struct RenderOptions {
-  std::string scene;
+  SceneChoice scene;
   std::optional<std::string> time;
   std::string out = "frame.exr";
   int width = 640, height = 480;
   std::string optics = "full";
   std::optional<std::string> samples;
   std::string exposure = "auto";
+  bool false_color = false;
+  std::optional<std::string> false_color_range;
   bool label = false;
   bool cpu = false;
   bool half = false;
   std::string view, haze = "0";
   bool no_interior = false;
+  SkyOptions sky;
 };
 
 void run(const RenderOptions& o) {
   if (!o.time) throw InputError("--time ISO8601 is required (a local time of the scene's zone unless it has an offset)");
   const std::string ext = std::filesystem::path(o.out).extension().string();
   if (ext != ".exr" && ext != ".png") throw InputError("--out '" + o.out + "': the file must end in .exr or .png");
+  if ((o.false_color || o.false_color_range) && ext != ".png")
+    throw InputError("--false-color: --out '" + o.out + "' must be a .png (an EXR stays linear; its luminance.Y is the data)");
   const ExposureSetting exposure = parse_exposure(o.exposure);
-  Scene scene = load_scene(o.scene.empty() ? default_scene_path() : std::filesystem::path(o.scene));
+  const std::optional<FalseColorScale> false_color_range =
+      o.false_color_range ? std::optional(parse_false_color_range(*o.false_color_range)) : std::nullopt;
+  Scene scene = load_chosen_scene(o.scene);
   scene.camera = view_camera(scene, o.view);
   gpu::InteriorOptions interior;
   interior.haze = parse_haze(o.haze);
@@ -51,11 +61,14 @@ void run(const RenderOptions& o) {
   const Instant t = parse_iso8601(*o.time, zone);
   FrameOptions fo;
   fo.optics = parse_optics_model(o.optics);
-  if (o.samples) fo.spectral_samples = *o.samples == "rgb" ? 0 : static_cast<int>(parse_int(*o.samples).value_or(-1));
+  fo.sky = o.sky.choice();
+  if (o.samples) {  // range-checked before the cast: 4294967300 must not wrap to 4
+    const auto n = *o.samples == "rgb" ? std::optional<long long>(0) : parse_int(*o.samples);
+    fo.spectral_samples = n && *n >= 0 && *n <= 81 ? static_cast<int>(*n) : -1;
+  }
   if (fo.spectral_samples && *fo.spectral_samples != 0 && (*fo.spectral_samples < 4 || *fo.spectral_samples > 81))
     throw InputError("--samples '" + o.samples.value_or("") + "': expected rgb or 4..81");
-  if (o.width < 1 || o.height < 1 || o.width > 16384 || o.height > 16384)
-    throw InputError("--width/--height must be 1..16384 pixels");
+  check_image_size(o.width, o.height);
 
   if (o.no_interior) scene.interior.reset();  // the windows alone, as before interiors existed
   const FramePipeline pipeline(scene, fo);
@@ -83,6 +96,7 @@ void run(const RenderOptions& o) {
                     {"vitrail:sun_azimuth", fixed(sun.azimuth_deg, 4)},
                     {"vitrail:sun_elevation", fixed(sun.elevation_deg, 4)},
                     {"vitrail:fidelity", scene.fidelity.to_string()},
+                    {"vitrail:sky", fo.sky.to_string() + " (" + frame.sky_model + ")"},
                     {"vitrail:optics", std::string(to_string(fo.optics))},
                     {"vitrail:grid", pipeline.optics().grid().name()},
                     {"vitrail:renderer", renderer_name}};
@@ -98,7 +112,11 @@ void run(const RenderOptions& o) {
     if (o.label)
       label = format_date(local_date(t, zone)) + " " + format_local_clock(t, zone, false) + " " + scene.site.zone +
               "\nsun azimuth " + fixed(sun.azimuth_deg, 1) + " deg, elevation " + fixed(sun.elevation_deg, 1) + " deg";
-    write_png(o.out, image, ev100, label);
+    const FalseColorScale scale = false_color_range.value_or(false_color_scale_for_ev100(ev100));
+    const bool black = write_png(o.out, image, ev100, label, o.false_color || o.false_color_range ? &scale : nullptr);
+    if (black)
+      std::fprintf(stderr, "vitrail: warning: %s is entirely black: %s\n", o.out.c_str(),
+                   black_frame_reason(image, frame.direct_normal_lux > 0 || frame.diffuse_horizontal_lux > 0, ev100).c_str());
   }
   std::printf("%s: %dx%d, %s, sun azimuth %.2f elevation %.2f, EV100 %.2f\n", o.out.c_str(), o.width, o.height,
               renderer_name.c_str(), sun.azimuth_deg, sun.elevation_deg, ev100);
@@ -109,13 +127,18 @@ void run(const RenderOptions& o) {
 void add_render_command(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "Render the windows from inside at one instant (EXR or PNG)");
-  cmd->add_option("scene", o->scene, "Scene file (default: the bundled St. Vitus scene)");
+  add_scene_options(*cmd, o->scene);
   cmd->add_option("--time", o->time, "Instant, ISO 8601 (local time of the scene's zone unless it has an offset)");
   cmd->add_option("--out", o->out, "Output file, .exr (linear, physical units) or .png")->capture_default_str();
   cmd->add_option("--width", o->width, "Width in pixels")->capture_default_str();
   cmd->add_option("--height", o->height, "Height in pixels")->capture_default_str();
   cmd->add_option("--optics", o->optics, "paper or full")->capture_default_str();
   cmd->add_option("--samples", o->samples, "Spectral grid: rgb or 4..81 (default: the scene's fidelity)");
+  cmd->add_flag("--false-color", o->false_color,
+                "PNG in false colour: bands of log luminance with a cd/m2 legend (Radiance falsecolor -log)");
+  cmd->add_option("--false-color-range", o->false_color_range,
+                  "MIN,MAX cd/m2 of the false-colour scale, whole decades apart (default: 5 decades below the "
+                  "exposure's white); implies --false-color");
   cmd->add_option("--exposure", o->exposure,
                   "PNG exposure: EV100, or auto (metered from this frame's glass in view; auto-fixed and adapt mean the same "
                   "for one frame)")->capture_default_str();
@@ -123,6 +146,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--cpu", o->cpu, "Use the double-precision CPU reference renderer instead of the GPU");
   cmd->add_flag("--half", o->half, "EXR in half floats (default float)");
   cmd->add_flag("--no-interior", o->no_interior, "Draw the windows alone, without the scene's interior");
+  add_sky_options(*cmd, o->sky);
   cmd->add_option("--view", o->view, "A named view of the scene: default, the scene's [[view]]s (windows, floor), plan");
   cmd->add_option("--haze", o->haze, "Light shafts: SCATTERING[,G[,ABSORPTION]] per metre, e.g. 0.02 (0 = off)")
       ->capture_default_str();

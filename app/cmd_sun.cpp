@@ -9,7 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/gui_model.h"
 #include "core/error.h"
+#include "core/scene.h"
 #include "core/sites.h"
 #include "core/solar.h"
 #include "app/sun_batch.h"
@@ -20,11 +22,13 @@ namespace vitrail::app {
 
 namespace {
 
+constexpr long long kMaxSunRows = 100000;  // a day at 1 s is 86 400
+
 struct SunOptions {
   std::string site = std::string(default_site().id);
   std::optional<double> lat, lon, elevation, pressure, temperature, delta_t, refraction;
   double delta_ut1 = 0;
-  std::optional<std::string> tz, date, plane, batch;
+  std::optional<std::string> tz, date, plane, batch, scene;
   std::string step = "10min";
   std::string algorithm = "spa";
   std::string format = "table";
@@ -58,8 +62,9 @@ void run(const SunOptions& o) {
     std::cout << run_sun_batch(*o.batch, algorithm);
     return;
   }
-  const BundledSite& site = find_site(o.site);
-  Observer obs = site.observer();
+  // The place: a scene's site (--scene), else --site (a bundled id or LAT,LON[,ELEVATION],ZONE).
+  const SceneSite site = o.scene ? load_scene(resolve_scene(*o.scene)).site : gui::parse_site_spec(o.site);
+  Observer obs = site.observer;
   if (o.lat) obs.latitude_deg = *o.lat;
   if (o.lon) obs.longitude_deg = *o.lon;
   // Coordinates of another place do not inherit the bundled site's ground elevation.
@@ -70,18 +75,20 @@ void run(const SunOptions& o) {
   if (o.refraction) obs.refraction_deg = *o.refraction;
   if (const auto p = obs.problem()) throw InputError("--" + p->field + ": " + p->message);
   const bool custom = o.lat || o.lon;
-  const Zone zone = Zone::parse(o.tz.value_or(std::string(site.zone)));
+  const Zone zone = Zone::parse(o.tz.value_or(site.zone));
   const CivilDate date = o.date ? parse_date(*o.date) : local_date(date::floor<Microseconds>(std::chrono::system_clock::now()), zone);
   const Microseconds step = parse_duration(o.step);
   const std::optional<Plane> plane = o.plane ? std::optional<Plane>(parse_plane(*o.plane)) : std::nullopt;
   TimeScales scales;
   scales.delta_t_s = o.delta_t;
   scales.delta_ut1_s = o.delta_ut1;
-  if (std::abs(o.delta_ut1) > 1.0) throw InputError("--delta-ut1 must be within ±1 s");
+  if (!(std::abs(o.delta_ut1) <= 1.0)) throw InputError("--delta-ut1 must be a finite number within ±1 s");
+  if (o.delta_t && !(std::abs(*o.delta_t) <= 8000.0))
+    throw InputError("--delta-t must be a finite number within [-8000, 8000] s (SPA's range)");
 
   const SolarCalculator calc(obs, scales, algorithm);
   const SunEvents ev = sun_events(date, zone, calc);
-  const std::string site_name = custom ? "custom site" : std::string(site.name);
+  const std::string site_name = custom ? "custom site" : site.name;
 
   struct Row {
     Instant t;
@@ -89,6 +96,10 @@ void run(const SunOptions& o) {
     double incidence = 0;
   };
   std::vector<Row> rows;
+  const long long count = (ev.day.end - ev.day.begin + step - Microseconds{1}) / step;
+  if (count > kMaxSunRows)
+    throw InputError("--step " + clip_for_message(o.step) + " gives " + std::to_string(count) + " rows for the day; the limit is " +
+                     std::to_string(kMaxSunRows));
   for (Instant t = ev.day.begin; t < ev.day.end; t += step) {
     Row r{t, calc.position(t), 0};
     if (plane) r.incidence = incidence_angle_deg(r.p, plane->tilt, plane->azimuth);
@@ -169,7 +180,9 @@ void add_sun_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("sun", "Solar position over a local day, or for each row of a batch CSV");
   std::string sites;
   for (const auto& s : bundled_sites()) sites += (sites.empty() ? "" : ", ") + std::string(s.id);
-  cmd->add_option("--site", o->site, "Bundled site for the defaults (" + sites + ")")->capture_default_str();
+  cmd->add_option("--site", o->site, "Bundled site for the defaults (" + sites + "), or LAT,LON[,ELEVATION],ZONE")
+      ->capture_default_str();
+  cmd->add_option("--scene", o->scene, "Use this scene's site (a scene file or bundled id)")->excludes("--site");
   cmd->add_option("--lat", o->lat, "Latitude, degrees north [-90, 90]");
   cmd->add_option("--lon", o->lon, "Longitude, degrees east");
   cmd->add_option("--elevation", o->elevation, "Elevation above the ellipsoid, m (default: the site's; 0 with --lat/--lon)");

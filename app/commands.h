@@ -13,5 +13,6 @@ void add_occlusion_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_sun_command(CLI::App& app);
 void add_timelapse_command(CLI::App& app);
+void add_window_command(CLI::App& app);
 
 }  // namespace vitrail::app

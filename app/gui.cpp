@@ -9,6 +9,7 @@
 
 #include "app/image_io.h"
 #include "core/error.h"
+#include "core/false_color.h"
 #include "core/text.h"
 
 namespace vitrail::app {
@@ -25,7 +26,7 @@ Startup prepare(const GuiOptions& o) {
     throw InputError("--screenshot '" + *o.screenshot + "': the file must end in .png");
   Startup s;
   if (o.script) s.script = load_script(*o.script);
-  s.scene = load_scene(o.scene.empty() ? default_scene_path() : std::filesystem::path(o.scene));
+  s.scene = load_scene(resolve_scene(o.scene));
   s.site = s.scene.site;
   s.site_label = "scene: " + s.scene.site.name;
   if (o.site) {
@@ -51,6 +52,7 @@ GuiApp::GuiApp(const GuiOptions& o, Startup s)
       fidelity_(std::move(s.fidelity)),
       optics_(s.optics),
       exposure_(s.exposure),
+      false_color_(o.false_color),
       camera_(base_.camera),
       context_(gpu::GlContext::window(o.width, o.height, "vitrail", true)),
       script_(std::move(s.script)) {
@@ -84,6 +86,7 @@ void GuiApp::rebuild_pipeline() {
   scene_.fidelity = fidelity_.empty() ? base_.fidelity : Fidelity::preset_named(fidelity_);
   FrameOptions fo;
   fo.optics = optics_;
+  fo.sky = sky_;
   const bool had = pipeline_ != nullptr;
   const RenderFeatures old = had ? pipeline_->features() : RenderFeatures{};
   pipeline_.reset();
@@ -91,7 +94,8 @@ void GuiApp::rebuild_pipeline() {
   pipeline_ = std::make_unique<FramePipeline>(scene_, fo);
   const RenderFeatures& f = pipeline_->features();
   const bool same = had && f.sky == old.sky && f.cames == old.cames && f.lobe == old.lobe &&
-                    f.thickness_noise == old.thickness_noise && f.ripple == old.ripple;
+                    f.thickness_noise == old.thickness_noise && f.ripple == old.ripple && f.streaks == old.streaks &&
+                    f.seeds == old.seeds;
   if (!renderer_ || !same) {
     renderer_.reset();
     renderer_ = std::make_unique<gpu::Renderer>(scene_, f, std::max(1, viewport_.width), std::max(1, viewport_.height));
@@ -117,6 +121,7 @@ void GuiApp::start_day_work() {
   if (exposure_.mode == ExposureSetting::Mode::auto_fixed) auto_ev_.reset();
   FrameOptions fo;
   fo.optics = optics_;
+  fo.sky = sky_;
   series_worker_.start(scene_, fo, date, kSeriesStep, camera_, viewport_.width, viewport_.height);
   day_dirty_ = false;
 }
@@ -223,6 +228,8 @@ TimelapseOptions GuiApp::export_options(const std::string& dir) const {
   t.frames = frames.empty() ? "none" : frames;
   t.exposure = exposure_.to_string();
   t.optics = std::string(to_string(optics_));
+  if (sky_.kind == SkyKind::epw && sky_.weather) t.weather = sky_.weather->name();  // the sky panel's choice
+  else if (sky_.kind != SkyKind::clear) t.sky = sky_.to_string();
   t.site = scene_.site;
   t.camera = camera_;
   t.jobs = 1;  // leave the other core to the GUI
@@ -242,7 +249,10 @@ void GuiApp::render_frame() {
   glViewport(0, 0, fb_width_, fb_height_);
   glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  display_->draw(renderer_->framebuffer(), viewport_, ev100());
+  if (false_color_)
+    display_->draw_false_color(renderer_->framebuffer(), viewport_, false_color_scale_for_ev100(ev100()));
+  else
+    display_->draw(renderer_->framebuffer(), viewport_, ev100());
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
@@ -284,7 +294,7 @@ void GuiApp::run() {
     glfwGetWindowSize(window, &ww, &wh);
     fb_width_ = std::max(1, w), fb_height_ = std::max(1, h);
     fb_scale_ = ww > 0 ? static_cast<float>(fb_width_) / static_cast<float>(ww) : 1.0f;
-    const int left = static_cast<int>(kPanelWidth * fb_scale_), bottom = static_cast<int>(kBottomHeight * fb_scale_);
+    const int left = static_cast<int>(panel_width() * fb_scale_), bottom = static_cast<int>(bottom_height() * fb_scale_);
     viewport_ = {left, bottom, std::max(1, fb_width_ - left), std::max(1, fb_height_ - bottom)};
     if (renderer_ && (renderer_->width() != viewport_.width || renderer_->height() != viewport_.height)) {
       renderer_->resize(viewport_.width, viewport_.height);
@@ -294,6 +304,7 @@ void GuiApp::run() {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     if (scripted_mouse_) ImGui::GetIO().MousePos = *scripted_mouse_;
+    ImGui::GetIO().FontGlobalScale = font_scale_;
     ImGui::NewFrame();
     refresh_frame();
     run_script();

@@ -13,6 +13,7 @@ struct GuiOptions {
   std::optional<std::string> fidelity;  ///< draft | balanced | reference; default the scene's
   std::string optics = "full";
   std::string exposure = "auto";        ///< auto-fixed (or auto: the day's glass in view) | adapt[:SECONDS] | EV100
+  bool false_color = false;             ///< start with the viewport in false colour (core/false_color.h)
   int width = 1280, height = 720;       ///< window size, screen coordinates
   std::optional<std::string> screenshot;  ///< PNG of the whole window after the last frame
   int quit_after_frames = 0;            ///< 0: run until the window is closed

@@ -16,6 +16,7 @@
 #include <vector>
 
 // epoxy (through gpu/) is the GL header; GLFW must not pull in another.
+#include "core/sky_light.h"
 #include "gpu/context.h"
 #include "gpu/display.h"
 #include "gpu/renderer.h"
@@ -81,6 +82,10 @@ private:
   void draw_timeline(float width);
   void draw_compass(float size);
   void draw_pane_plot(ImVec2 size);
+  void draw_pane_outline(int pane, ImU32 colour, float thickness);  // the hover/pin highlight over the viewport
+  void set_font_scale(double scale);
+  float panel_width() const { return kPanelWidth * font_scale_; }     // the panels grow with the font
+  float bottom_height() const { return kBottomHeight * font_scale_; }
   void pane_details(int pane);
   void render_frame();
   void capture(const std::string& path);
@@ -96,7 +101,10 @@ private:
   std::string site_label_;
   std::string fidelity_;  // "" = the scene's own
   OpticsModel optics_ = OpticsModel::full;
+  SkyChoice sky_;                    // the sky panel's --sky / --weather (core/sky_light.h)
+  std::string sky_text_ = "clear", weather_path_, sky_error_;
   ExposureSetting exposure_;
+  bool false_color_ = false;             // the viewport in false colour, with a legend (core/false_color.h)
   std::optional<double> auto_ev_;        // the automatic modes' EV100 now
   std::optional<Instant> adapt_time_;    // adapt: the instant auto_ev_ was adapted to
   // The CPU meter of the automatic modes (core/exposure.h), for this camera and viewport size.
@@ -132,6 +140,7 @@ private:
   int fb_width_ = 0, fb_height_ = 0;
   float fb_scale_ = 1;
   int hovered_ = -1, pinned_ = -1;
+  float font_scale_ = 1;  // ImGui's FontGlobalScale (step_font_scale, gui_model.h)
   std::string site_error_;
   std::string ui_error_;  // the last refused action (a date the zone skips), on the status line
   /// Runs a UI action; an InputError it throws (bad input typed or clicked) lands on the status line.

@@ -89,6 +89,12 @@ void press(Timeline& t, GuiKey key, bool shift) {
   }
 }
 
+double step_font_scale(double scale, int steps) {
+  if (!std::isfinite(scale)) scale = 1.0;
+  const double on_grid = std::round(scale / kFontScaleStep) + steps;  // a typed 1.3 steps to 1.5 or 1.0
+  return std::clamp(on_grid * kFontScaleStep, kMinFontScale, kMaxFontScale);
+}
+
 int days_in_year(int year) {
   return static_cast<int>((days_from_civil({year + 1, 1, 1}) - days_from_civil({year, 1, 1})).count());
 }
@@ -237,7 +243,7 @@ const std::vector<std::string>& verbs() {
   static const std::vector<std::string> v = {"time", "date", "day", "step", "play", "pause", "toggle-play", "key", "speed",
                                              "scrub", "hover", "click", "unpin", "site", "fidelity", "optics",
                                              "exposure", "orbit", "zoom", "reset-view", "wait", "screenshot", "export",
-                                             "wait-export", "quit"};
+                                             "wait-export", "quit", "font-scale"};
   return v;
 }
 
@@ -313,6 +319,13 @@ Action parse_action(const LineParser& p) {
   if (verb == "click") {
     p.arity(0, 1, "an optional pane id (default: the hovered pane)");
     return action::Click{p.words.size() == 2 ? std::optional(p.words[1]) : std::nullopt};
+  }
+  if (verb == "font-scale") {
+    p.arity(1, 1, "a scale 0.5..3, or + or - (a step of 0.25, as Ctrl +/-)");
+    if (p.words[1] == "+" || p.words[1] == "-") return action::FontScale{std::nullopt, p.words[1] == "+" ? 1 : -1};
+    const double v = p.number(1, "font scale");
+    if (!(v >= kMinFontScale && v <= kMaxFontScale)) p.fail("font scale " + p.words[1] + " is outside 0.5..3");
+    return action::FontScale{v, 0};
   }
   if (verb == "unpin") {
     p.arity(0, 0, "no arguments");
@@ -404,6 +417,7 @@ std::vector<ScriptLine> parse_script(std::string_view text, const std::string& f
     LineParser p{file_name, number, {}};
     std::istringstream words{std::string(line)};
     for (std::string w; words >> w;) p.words.push_back(w);
+    if (p.words.empty()) continue;  // only \v or \f, blanks to >> but not to trim (found by fuzz_gui_script)
     out.push_back({number, std::string(line), parse_action(p)});
   }
   return out;

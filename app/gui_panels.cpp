@@ -8,15 +8,22 @@
 #include "app/gui_app.h"  // before imgui_stdlib.h, which needs imgui.h
 
 #include <imgui_stdlib.h>
+#include "app/chart_common.h"
 #include "core/error.h"
+#include "core/false_color.h"
 #include "core/sites.h"
+#include "core/svg_design.h"
 
 namespace vitrail::app::gui {
 
+namespace {
+constexpr ImU32 kHoverOutline = IM_COL32(255, 214, 0, 255), kPinnedOutline = IM_COL32(0, 220, 255, 255);
+}  // namespace
+
 void GuiApp::handle_viewport_input() {
   ImGuiIO& io = ImGui::GetIO();
-  const float top = 0, left = kPanelWidth, right = static_cast<float>(fb_width_) / fb_scale_,
-              bottom = static_cast<float>(fb_height_) / fb_scale_ - kBottomHeight;
+  const float top = 0, left = panel_width(), right = static_cast<float>(fb_width_) / fb_scale_,
+              bottom = static_cast<float>(fb_height_) / fb_scale_ - bottom_height();
   const ImVec2 m = scripted_mouse_ ? *scripted_mouse_ : io.MousePos;
   const bool inside = m.x >= left && m.x < right && m.y >= top && m.y < bottom;
   const bool free_mouse = !io.WantCaptureMouse || scripted_mouse_.has_value();
@@ -37,6 +44,12 @@ void GuiApp::handle_viewport_input() {
     // A click (released without a drag) pins the pane under the mouse.
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 4.0f) pin(hovered_);
   }
+  // Ctrl + / Ctrl - / Ctrl 0: the font scale, also while a text field has the keyboard.
+  if (io.KeyCtrl) {
+    if (ImGui::IsKeyPressed(GLFW_KEY_EQUAL) || ImGui::IsKeyPressed(GLFW_KEY_KP_ADD)) set_font_scale(step_font_scale(font_scale_, 1));
+    if (ImGui::IsKeyPressed(GLFW_KEY_MINUS) || ImGui::IsKeyPressed(GLFW_KEY_KP_SUBTRACT)) set_font_scale(step_font_scale(font_scale_, -1));
+    if (ImGui::IsKeyPressed(GLFW_KEY_0) || ImGui::IsKeyPressed(GLFW_KEY_KP_0)) set_font_scale(1.0);
+  }
   if (!io.WantCaptureKeyboard) {
     const std::pair<ImGuiKey, GuiKey> keys[] = {
         {ImGuiKey_Space, GuiKey::space},   {ImGuiKey_LeftArrow, GuiKey::left}, {ImGuiKey_RightArrow, GuiKey::right},
@@ -47,9 +60,38 @@ void GuiApp::handle_viewport_input() {
   }
 }
 
+void GuiApp::set_font_scale(double scale) {
+  font_scale_ = static_cast<float>(std::clamp(std::isfinite(scale) ? scale : 1.0, kMinFontScale, kMaxFontScale));
+}
+
+// The pane's outline over the viewport: its polygon through the renderer's camera, clipped to the
+// viewport; nothing when a corner lies behind the eye.
+void GuiApp::draw_pane_outline(int pane, ImU32 colour, float thickness) {
+  if (!renderer_ || pane < 0 || static_cast<std::size_t>(pane) >= scene_.panes.size()) return;
+  const Pane& p = scene_.panes[static_cast<std::size_t>(pane)];
+  const Window& w = scene_.windows[static_cast<std::size_t>(p.window)];
+  const CameraModel& cam = renderer_->camera();
+  std::vector<ImVec2> points;
+  for (const glm::dvec2& q : p.polygon) {
+    const glm::dvec3 world = w.frame.to_world(w.center, q);
+    if (glm::dot(world - cam.position, cam.forward) <= cam.near_m) return;
+    points.push_back(project_to_window(world));
+  }
+  if (points.size() < 2) return;
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  dl->PushClipRect(ImVec2(panel_width(), 0),
+                   ImVec2(static_cast<float>(fb_width_) / fb_scale_, static_cast<float>(fb_height_) / fb_scale_ - bottom_height()));
+  dl->AddPolyline(points.data(), static_cast<int>(points.size()), IM_COL32(0, 0, 0, 200), ImDrawFlags_Closed, thickness + 2.0f);
+  dl->AddPolyline(points.data(), static_cast<int>(points.size()), colour, ImDrawFlags_Closed, thickness);
+  dl->PopClipRect();
+}
+
 void GuiApp::draw_ui() {
   draw_left_panel();
   draw_bottom_panel();
+  // The pinned pane outlined in cyan, the hovered one in yellow (drawn last: on top).
+  if (pinned_ >= 0 && pinned_ != hovered_) draw_pane_outline(pinned_, kPinnedOutline, 2.0f);
+  if (hovered_ >= 0) draw_pane_outline(hovered_, kHoverOutline, 2.5f);
   if (hovered_ >= 0) {
     ImGui::BeginTooltip();
     pane_details(hovered_);
@@ -81,7 +123,7 @@ void GuiApp::pane_details(int pane) {
 void GuiApp::draw_left_panel() {
   const float height = static_cast<float>(fb_height_) / fb_scale_;
   ImGui::SetNextWindowPos(ImVec2(0, 0));
-  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, height - kBottomHeight));
+  ImGui::SetNextWindowSize(ImVec2(panel_width(), height - bottom_height()));
   ImGui::Begin("vitrail", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   ImGui::TextWrapped("%s", base_.file.filename().string().c_str());
   ImGui::TextWrapped("%s (%s)", scene_.site.name.c_str(), scene_.site.zone.c_str());
@@ -126,6 +168,20 @@ void GuiApp::draw_left_panel() {
     ImGui::SameLine();
     changed |= ImGui::RadioButton("full", &optics, 1);
     if (changed) optics_ = optics == 0 ? OpticsModel::paper : OpticsModel::full, pipeline_dirty_ = true;
+    // The sky: clear | overcast | cie:N | epw, and a weather file's path (`--sky`, `--weather`).
+    ImGui::InputText("sky", &sky_text_);
+    ImGui::InputText("weather .epw", &weather_path_);
+    if (ImGui::Button("Use this sky")) {
+      try {
+        const auto given = [](const std::string& t) { return t.empty() ? std::nullopt : std::optional<std::string>(t); };
+        sky_ = parse_sky_choice(given(weather_path_.empty() || sky_text_ != "clear" ? sky_text_ : std::string()), given(weather_path_));
+        sky_error_.clear();
+        pipeline_dirty_ = true;
+      } catch (const InputError& e) {
+        sky_error_ = e.what();
+      }
+    }
+    if (!sky_error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", sky_error_.c_str());
     using Mode = ExposureSetting::Mode;
     int mode = exposure_.mode == Mode::auto_fixed ? 0 : exposure_.mode == Mode::adapt ? 1 : 2;
     ImGui::Text("exposure");
@@ -145,6 +201,19 @@ void GuiApp::draw_left_panel() {
     ImGui::BeginDisabled(exposure_.automatic());
     if (ImGui::SliderFloat("EV100", &ev, 0.0f, 22.0f, "%.2f")) exposure_.ev100 = ev;
     ImGui::EndDisabled();
+    ImGui::Checkbox("false colour (log cd/m2)", &false_color_);
+    if (false_color_) {
+      // The legend: the scale of the exposure shown, top band first, a label at each decade.
+      const FalseColorScale scale = false_color_scale_for_ev100(ev100());
+      for (int b = scale.bands() - 1; b >= 0; --b) {
+        const auto c = false_color_band_rgb8(b, scale);
+        ImGui::ColorButton(("##band" + std::to_string(b)).c_str(), ImVec4(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, 1.0f),
+                           ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoDragDrop, ImVec2(28, 12));
+        ImGui::SameLine();
+        ImGui::Text("%s%.3g cd/m2", b % scale.bands_per_decade == 0 ? "" : "  ", scale.band_floor(b));
+      }
+      ImGui::TextDisabled("white above %.3g, black below %.3g cd/m2", scale.max_cd_m2, scale.min_cd_m2());
+    }
   }
 
   if (ImGui::CollapsingHeader("View")) {
@@ -160,6 +229,10 @@ void GuiApp::draw_left_panel() {
       draw_dirty_ = true;
     }
     ImGui::TextDisabled("drag: orbit about the look-at point; wheel: zoom");
+    float font = font_scale_;
+    if (ImGui::SliderFloat("font scale", &font, static_cast<float>(kMinFontScale), static_cast<float>(kMaxFontScale), "%.2f"))
+      set_font_scale(font);
+    ImGui::TextDisabled("Ctrl +/- steps the font scale, Ctrl 0 resets it");
   }
 
   if (ImGui::CollapsingHeader("Pane", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -196,12 +269,12 @@ void GuiApp::draw_left_panel() {
 
 void GuiApp::draw_bottom_panel() {
   const float width = static_cast<float>(fb_width_) / fb_scale_, height = static_cast<float>(fb_height_) / fb_scale_;
-  ImGui::SetNextWindowPos(ImVec2(0, height - kBottomHeight));
-  ImGui::SetNextWindowSize(ImVec2(width, kBottomHeight));
+  ImGui::SetNextWindowPos(ImVec2(0, height - bottom_height()));
+  ImGui::SetNextWindowSize(ImVec2(width, bottom_height()));
   ImGui::Begin("timeline", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar);
-  const float plot_width = std::min(400.0f, 0.33f * width), sun_width = 230;
-  const float child_height = kBottomHeight - 42;
+  const float plot_width = std::min(440.0f * font_scale_, 0.36f * width), sun_width = 230 * font_scale_;
+  const float child_height = bottom_height() - 42 * font_scale_;
   ImGui::BeginChild("sun", ImVec2(sun_width, child_height));
   draw_compass(child_height - 2 * ImGui::GetTextLineHeightWithSpacing() - 4);
   ImGui::EndChild();
@@ -213,18 +286,18 @@ void GuiApp::draw_bottom_panel() {
   ImGui::SameLine();
   if (ImGui::Button("-1 min")) timeline_->step(-minute);
   ImGui::SameLine();
-  if (ImGui::Button(timeline_->playing() ? "Pause" : "Play", ImVec2(60, 0))) timeline_->set_playing(!timeline_->playing());
+  if (ImGui::Button(timeline_->playing() ? "Pause" : "Play", ImVec2(60 * font_scale_, 0))) timeline_->set_playing(!timeline_->playing());
   ImGui::SameLine();
   if (ImGui::Button("+1 min")) timeline_->step(minute);
   ImGui::SameLine();
   if (ImGui::Button("+1 h")) timeline_->step(hour);
   ImGui::SameLine();
   float speed = static_cast<float>(timeline_->speed_min_per_s());
-  ImGui::SetNextItemWidth(180);
+  ImGui::SetNextItemWidth(180 * font_scale_);
   if (ImGui::SliderFloat("min/s", &speed, 0.1f, 240.0f, "%.1f", ImGuiSliderFlags_Logarithmic)) timeline_->set_speed(speed);
 
   std::string date_text = format_date(timeline_->date());
-  ImGui::SetNextItemWidth(110);
+  ImGui::SetNextItemWidth(110 * font_scale_);
   if (ImGui::InputText("date", &date_text, ImGuiInputTextFlags_EnterReturnsTrue)) {
     guarded([&] { timeline_->set_date(parse_date(date_text)); });  // on an error the field shows the date again
   }
@@ -234,7 +307,7 @@ void GuiApp::draw_bottom_panel() {
   if (ImGui::Button("+1 day")) guarded([&] { press(*timeline_, GuiKey::page_up, false); });
   ImGui::SameLine();
   int doy = day_of_year(timeline_->date());
-  ImGui::SetNextItemWidth(-80);
+  ImGui::SetNextItemWidth(-80 * font_scale_);
   if (ImGui::SliderInt("day of year", &doy, 1, days_in_year(timeline_->date().year)))
     guarded([&] { timeline_->set_date(date_of_day_of_year(timeline_->date().year, doy)); });
   ImGui::EndChild();
@@ -355,8 +428,12 @@ void GuiApp::draw_pane_plot(ImVec2 size) {
   }
   const auto i = static_cast<std::size_t>(pinned_);
   const Pane& p = scene_.panes[i];
+  const Window& w = scene_.windows[static_cast<std::size_t>(p.window)];
+  const float start_y = ImGui::GetCursorScreenPos().y;
+  // The title: the pane, its glass, its window and the day.
+  ImGui::TextWrapped("%s, %s, window %s, %s", p.id.c_str(), p.glass.c_str(), w.name.c_str(),
+                     format_date(day_ ? day_->date : timeline_->date()).c_str());
   if (!day_) {
-    ImGui::Text("%s (%s)", p.id.c_str(), p.glass.c_str());
     ImGui::TextDisabled("computing the day's series...");
     return;
   }
@@ -364,24 +441,71 @@ void GuiApp::draw_pane_plot(ImVec2 size) {
   const double peak = std::max(day_->peak(i), 1e-9);
   const std::size_t at_peak = static_cast<std::size_t>(std::max_element(v.begin(), v.end()) - v.begin());
   const Instant t_peak = day_->day.begin + Microseconds{std::llround(day_->hours[at_peak] * 3.6e9)};
-  ImGui::Text("%s (%s) peak %.3g cd/m2 %s", p.id.c_str(), p.glass.c_str(), peak,
-              format_local_clock(t_peak, timeline_->zone(), false).c_str());
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
-  const ImVec2 s(size.x, size.y - ImGui::GetTextLineHeightWithSpacing() - 4);
+  const ImVec2 s(size.x, std::max(40.0f, size.y - (p0.y - start_y)));
   ImGui::InvisibleButton("##plot", s);
+  const bool hovered = ImGui::IsItemHovered();
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->AddRectFilled(p0, ImVec2(p0.x + s.x, p0.y + s.y), IM_COL32(24, 26, 32, 255));
+
+  // Axes: y linear from 0 to a 1-2-5 step above the peak (cd/m², labelled at the left), x the local
+  // clock over the day (labelled below); the units above the plot.
+  const double step = chart::nice_step(peak / 4.0), y_max = std::ceil(peak / step) * step;
+  const int decimals = step >= 1.0 ? 0 : static_cast<int>(-std::floor(std::log10(step)));
+  const auto label = [&](double value) {
+    char buf[32];
+    if (y_max >= 1e5) std::snprintf(buf, sizeof buf, "%.3g", value);
+    else std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+    return std::string(buf);
+  };
+  const float line_h = ImGui::GetTextLineHeight();
+  const float left = p0.x + ImGui::CalcTextSize(label(y_max).c_str()).x + 8, right = p0.x + s.x - 8;
+  const float top = p0.y + line_h + 4, bottom = p0.y + s.y - line_h - 4;
+  const ImU32 axis = IM_COL32(170, 170, 180, 255), grid = IM_COL32(60, 62, 72, 255), text = IM_COL32(200, 200, 200, 255);
+  dl->AddRectFilled(ImVec2(left, top), ImVec2(right, bottom), IM_COL32(24, 26, 32, 255));
   const double day_h = std::chrono::duration<double, std::ratio<3600>>(day_->day.end - day_->day.begin).count();
   const auto pt = [&](double h, double y) {
-    return ImVec2(p0.x + static_cast<float>(h / day_h) * s.x, p0.y + s.y - 2 - static_cast<float>(y / peak) * (s.y - 6));
+    return ImVec2(left + static_cast<float>(h / day_h) * (right - left),
+                  bottom - static_cast<float>(std::clamp(y / y_max, 0.0, 1.0)) * (bottom - top));
   };
-  for (std::size_t k = 0; k + 1 < v.size(); ++k)
-    dl->AddLine(pt(day_->hours[k], v[k]), pt(day_->hours[k + 1], v[k + 1]), IM_COL32(120, 200, 255, 255), 1.5f);
+  for (int k = 0; k <= 20 && k * step <= y_max * (1 + 1e-9); ++k) {
+    const double value = k * step;
+    const float y = pt(0, value).y;
+    dl->AddLine(ImVec2(left, y), ImVec2(right, y), grid);
+    dl->AddLine(ImVec2(left - 4, y), ImVec2(left, y), axis);
+    const std::string t = label(value);
+    dl->AddText(ImVec2(left - 6 - ImGui::CalcTextSize(t.c_str()).x, y - line_h / 2), text, t.c_str());
+  }
+  const LocalTime midnight = timeline_->zone().to_local(day_->day.begin);
+  const int every = (right - left) / static_cast<float>(day_h) * 3 >= 3.2f * ImGui::CalcTextSize("00").x ? 3 : 6;
+  for (int k = 0; k <= 24; k += every) {
+    const Instant t = timeline_->zone().to_utc(midnight + std::chrono::hours{k}, Choose::earliest);
+    if (t < day_->day.begin || t > day_->day.end) continue;
+    const float x = pt(std::chrono::duration<double, std::ratio<3600>>(t - day_->day.begin).count(), 0).x;
+    dl->AddLine(ImVec2(x, top), ImVec2(x, bottom), grid);
+    dl->AddLine(ImVec2(x, bottom), ImVec2(x, bottom + 4), axis);
+    char hh[8];
+    std::snprintf(hh, sizeof hh, "%02d", k);
+    dl->AddText(ImVec2(x - ImGui::CalcTextSize(hh).x / 2, bottom + 4), text, hh);
+  }
+  dl->AddLine(ImVec2(left, top), ImVec2(left, bottom), axis);
+  dl->AddLine(ImVec2(left, bottom), ImVec2(right, bottom), axis);
+  char units[160];
+  std::snprintf(units, sizeof units, "peak %.3g cd/m2 at %s", peak, format_local_clock(t_peak, timeline_->zone(), false).c_str());
+  dl->AddText(ImVec2(p0.x, p0.y), text, "luminance (cd/m2)");
+  const std::string x_unit = "local time (h, " + timeline_->zone().name() + ")";
+  dl->AddText(ImVec2(right - ImGui::CalcTextSize(units).x, p0.y), IM_COL32(150, 150, 160, 255), units);
+  dl->AddText(ImVec2(right - ImGui::CalcTextSize(x_unit.c_str()).x, top + 2), IM_COL32(150, 150, 160, 255), x_unit.c_str());
+
+  // The day's curve in the glass's colour (lightened as on the charts), the time now.
+  const Rgb c = chart::chart_line_colour(glass_srgb_d65(p.glass));
+  const ImU32 curve = IM_COL32(static_cast<int>(std::lround(c.r * 255)), static_cast<int>(std::lround(c.g * 255)),
+                               static_cast<int>(std::lround(c.b * 255)), 255);
+  for (std::size_t k = 0; k + 1 < v.size(); ++k) dl->AddLine(pt(day_->hours[k], v[k]), pt(day_->hours[k + 1], v[k + 1]), curve, 1.5f);
   const float xn = pt(timeline_->hours(), 0).x;
-  dl->AddLine(ImVec2(xn, p0.y), ImVec2(xn, p0.y + s.y), IM_COL32(255, 255, 255, 200), 1.0f);
+  dl->AddLine(ImVec2(xn, top), ImVec2(xn, bottom), IM_COL32(255, 255, 255, 200), 1.0f);
   if (series_now_) dl->AddCircleFilled(pt(timeline_->hours(), series_now_->panes[i].luminance_cd_m2), 4, IM_COL32(255, 255, 255, 255));
-  if (ImGui::IsItemHovered()) {
-    const double h = std::clamp((ImGui::GetIO().MousePos.x - p0.x) / s.x * day_h, 0.0, day_h);
+  if (hovered) {
+    const double h = std::clamp((ImGui::GetIO().MousePos.x - left) / (right - left) * day_h, 0.0, day_h);
     const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(std::lround(h / (kSeriesStep.count() / 3.6e9))));
     const Instant t = day_->day.begin + Microseconds{std::llround(day_->hours[k] * 3.6e9)};
     ImGui::SetTooltip("%s  %.4g cd/m2", format_local_clock(t, timeline_->zone(), false).c_str(), v[k]);

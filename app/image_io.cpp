@@ -36,8 +36,11 @@
 #include <stb/stb_easy_font.h>
 #pragma GCC diagnostic pop
 
+#include "app/raster.h"
 #include "core/error.h"
 #include "core/exposure.h"
+#include "core/false_color.h"
+#include "core/text.h"
 #include "core/tone_map.h"
 
 namespace vitrail::app {
@@ -162,15 +165,48 @@ void burn_label(std::vector<unsigned char>& pixels, int width, int height, const
   }
 }
 
+// The false-colour legend down the right edge: a column of swatches, the top band first, on a dark
+// panel, labelled at every decade ("1e+03 cd/m2" style, std::snprintf %g), with the scale's unit on top.
+void burn_false_color_legend(std::vector<unsigned char>& pixels, int width, int height, const FalseColorScale& s) {
+  raster::Canvas canvas(width, height);
+  canvas.pixels = std::move(pixels);
+  const int scale = std::max(1, height / 360);
+  const int line = 9 * scale;
+  const int bands = s.bands();
+  const int top = line * 2, bottom = height - line * 3;
+  const int swatch_h = std::max(1, (bottom - top) / std::max(1, bands));
+  const int swatch_w = 3 * line / 2;
+  const int label_w = raster::text_width("1e+04", scale);
+  const int panel_w = swatch_w + label_w + 4 * scale * 3;
+  const int x0 = width - panel_w;
+  canvas.fill(x0, 0, width, std::min(height, top + swatch_h * bands + line), {16, 16, 16});
+  raster::draw_text(canvas, x0 + 2 * scale, scale * 3, "cd/m2", scale, {255, 255, 255});
+  for (int b = bands - 1, row = 0; b >= 0; --b, ++row) {
+    const auto c = false_color_band_rgb8(b, s);
+    const int y = top + row * swatch_h;
+    canvas.fill(x0 + 2 * scale, y, x0 + 2 * scale + swatch_w, y + swatch_h, {c[0], c[1], c[2]});
+    if (b % s.bands_per_decade == 0) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.0e", s.band_floor(b));
+      raster::draw_text(canvas, x0 + 4 * scale + swatch_w, y + swatch_h - line, text, scale, {255, 255, 255});
+    }
+  }
+  pixels = std::move(canvas.pixels);
+}
+
 struct PngSink {
   std::FILE* file;
   bool ok;
+  int error = 0;  ///< errno of the first failed write (ENOSPC on a full disk)
 };
 
 void write_png_bytes(void* context, void* data, int size) {
   auto* sink = static_cast<PngSink*>(context);
   const auto bytes = static_cast<std::size_t>(size);
-  if (std::fwrite(data, 1, bytes, sink->file) != bytes) sink->ok = false;
+  if (sink->ok && std::fwrite(data, 1, bytes, sink->file) != bytes) {
+    sink->ok = false;
+    sink->error = errno;
+  }
 }
 
 }  // namespace
@@ -342,19 +378,32 @@ std::optional<double> image_key(const FrameImage& image) {
   return frame_key(image.luminance, image.pane);
 }
 
-void write_png(const std::filesystem::path& path, const FrameImage& image, double ev100, const std::string& label) {
+std::string black_frame_reason(const FrameImage& image, bool daylight, double ev100) {
+  if (!daylight) return "the sun is down and there is no sky light";
+  const bool pane = std::any_of(image.pane.begin(), image.pane.end(), [](int p) { return p >= 0; });
+  if (!pane) return "no pane is in view";
+  return "the light in view is below the exposure (EV100 " + fixed(ev100, 2) + ")";
+}
+
+bool write_png(const std::filesystem::path& path, const FrameImage& image, double ev100, const std::string& label,
+               const FalseColorScale* false_color) {
   const std::size_t n = pixel_count(image);
   require_size("rgb", image.rgb.size(), 3 * n);
   if (!std::isfinite(ev100)) throw InputError("exposure EV100 " + std::to_string(ev100) + " is not finite");
   const double l_max = saturation_luminance(ev100);
   std::vector<unsigned char> pixels(3 * n);
+  if (false_color) require_size("luminance", image.luminance.size(), n);
   for (std::size_t i = 0; i < n; ++i) {
     const float* c = image.rgb.data() + 3 * i;
-    const auto px = display_rgb8({c[0], c[1], c[2]}, l_max);
+    const auto px = false_color ? false_color_rgb8(image.luminance[i], *false_color)
+                                : display_rgb8({c[0], c[1], c[2]}, l_max);
     std::copy(px.begin(), px.end(), pixels.begin() + static_cast<std::ptrdiff_t>(3 * i));
   }
+  const bool black = std::all_of(pixels.begin(), pixels.end(), [](unsigned char v) { return v == 0; });
+  if (false_color) burn_false_color_legend(pixels, image.width, image.height, *false_color);
   burn_label(pixels, image.width, image.height, label);
   write_png_rgb8(path, image.width, image.height, pixels);
+  return black;
 }
 
 void write_png_rgb8(const std::filesystem::path& path, int width, int height, const std::vector<unsigned char>& rgb) {
@@ -367,12 +416,22 @@ void write_png_rgb8(const std::filesystem::path& path, int width, int height, co
   const int encoded = stbi_write_png_to_func(write_png_bytes, &sink, width, height, 3, rgb.data(), width * 3);
   const bool written = sink.ok;
   const bool closed = std::fclose(file) == 0;
+  const int error = !written ? sink.error : errno;  // the disk's reason: "No space left on device"
   if (encoded == 0 || !written || !closed) {
     std::error_code ignored;
     std::filesystem::remove(temp, ignored);
-    throw InputError("cannot write " + path.string() + ": " + (encoded == 0 ? "PNG encoding failed" : "I/O error"));
+    throw InputError("cannot write " + path.string() + ": " + (encoded == 0 && written ? "PNG encoding failed" : std::strerror(error)));
   }
   move_into_place(temp, path);
+}
+
+void check_image_size(long long width, long long height) {
+  const std::string size = "--width/--height " + std::to_string(width) + " x " + std::to_string(height);
+  if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
+    throw InputError(size + ": each must be 1.." + std::to_string(kMaxImageSide) + " pixels");
+  if (width * height > kMaxImagePixels)
+    throw InputError(size + ": " + std::to_string(width * height) + " pixels is over the limit of " + std::to_string(kMaxImagePixels) +
+                     " (7680 x 4320)");
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
@@ -380,11 +439,13 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view b
   std::FILE* file = std::fopen(temp.c_str(), "wb");
   if (file == nullptr) throw InputError("cannot write " + path.string() + ": " + std::strerror(errno));
   const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
+  int error = written ? 0 : errno;
   const bool closed = std::fclose(file) == 0;
+  if (written && !closed) error = errno;  // buffered bytes meet the full disk at the close
   if (!written || !closed) {
     std::error_code ignored;
     std::filesystem::remove(temp, ignored);
-    throw InputError("cannot write " + path.string() + ": I/O error");
+    throw InputError("cannot write " + path.string() + ": " + std::strerror(error));
   }
   move_into_place(temp, path);
 }

@@ -11,6 +11,7 @@
 
 namespace vitrail {
 struct RenderedFrame;
+struct FalseColorScale;
 }
 
 namespace vitrail::app {
@@ -63,10 +64,28 @@ std::optional<double> image_key(const FrameImage& image);
 /// empty; '\n' breaks lines; "°" prints as "deg", other non-ASCII as '?') burnt in bottom left as
 /// white text on a dark box, scaled with the image height. Throws InputError when the file cannot be
 /// written or ev100 is not finite, std::invalid_argument when rgb does not match the size.
-void write_png(const std::filesystem::path& path, const FrameImage& image, double ev100, const std::string& label);
+///
+/// With `false_color`, the pixels are instead the bands of core/false_color.h over the luminance
+/// channel (which must match the size), and a legend is drawn down the right edge: one swatch per
+/// band, labelled at each decade in cd/m², white above the scale and black below it.
+/// Returns whether the picture (before the label and legend) is entirely black.
+bool write_png(const std::filesystem::path& path, const FrameImage& image, double ev100, const std::string& label,
+               const FalseColorScale* false_color = nullptr);
+
+/// Why a frame came out entirely black, for a one-line warning: "the sun is down and there is no sky
+/// light" when the frame had neither beam nor sky, else "no pane is in view" when no pixel shows glass,
+/// else "the light in view is below the exposure (EV100 x)".
+std::string black_frame_reason(const FrameImage& image, bool daylight, double ev100);
 
 /// 8-bit RGB pixels (rows top to bottom) as a PNG, by the same rule (the GUI's screenshots).
 void write_png_rgb8(const std::filesystem::path& path, int width, int height, const std::vector<unsigned char>& rgb);
+
+/// The largest frame vitrail renders: 8192 pixels a side and 7680 × 4320 (8K UHD, 33 177 600) pixels in
+/// all; a frame of that size holds about 1 GB in the float buffers and their copies.
+constexpr int kMaxImageSide = 8192;
+constexpr long long kMaxImagePixels = 7680LL * 4320LL;
+/// InputError "--width/--height W x H: …" naming the limit when a frame size is outside it.
+void check_image_size(long long width, long long height);
 
 /// Writes `bytes` to `path` through "<path>.tmp-<pid>" and a rename, the rule above, for outputs made
 /// elsewhere (the time-lapse charts). Throws InputError when the file cannot be written.

@@ -16,6 +16,7 @@ SunChoice choose_sun(const Scene& scene, const std::optional<std::string>& time,
     const Instant t = parse_iso8601(*time, zone);
     c.position = SolarCalculator(scene.site.observer, {}, scene.fidelity.solar).position(t);
     c.when = format_iso8601(t, zone);
+    c.instant = t;
     return c;
   }
   const auto comma = sun->find(',');

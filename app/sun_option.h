@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "core/civil_time.h"
 #include "core/scene.h"
 #include "core/solar.h"
 
@@ -12,6 +13,7 @@ namespace vitrail::app {
 struct SunChoice {
   SolarPosition position;  ///< for --sun: azimuth, elevation, zenith and the ENU vector only
   std::string when;        ///< the instant in the scene's zone, or "what-if (--sun)"
+  std::optional<Instant> instant;  ///< for --time (a weather file's sky needs it)
 };
 
 /// InputError for both or neither given, a bad instant, or --sun outside azimuth,elevation in -90..90.

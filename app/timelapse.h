@@ -23,11 +23,16 @@ struct TimelapseOptions {
   std::string frames = "exr,png,mp4";   ///< any of exr, png, mp4, or none
   int width = 1280, height = 720;
   std::string exposure = "auto-fixed";  ///< auto-fixed | adapt[:SECONDS] | EV100 (core/exposure.h)
+  bool false_color = false;             ///< PNG/MP4 frames in false colour (core/false_color.h)
+  std::optional<std::string> false_color_range;  ///< MIN,MAX cd/m2; implies false_color
+  std::optional<double> fps;            ///< MP4 frames per second of instants; default: the run lasts ~20 s
   std::string optics = "full";
   std::optional<std::string> shard;     ///< I/N
   bool resume = false;
   int jobs = 0;                         ///< writer threads; 0 = hardware threads
   std::vector<std::string> merge;       ///< shard directories to merge into `out`
+  std::optional<std::string> sky;       ///< --sky clear|overcast|cie:N|epw (core/sky_light.h)
+  std::optional<std::string> weather;   ///< --weather FILE.epw
 
   // Set by the GUI's "Export this day" (not CLI options); each override is written into the
   // manifest's settings, so --resume refuses a run without it.

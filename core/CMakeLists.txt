@@ -5,6 +5,7 @@ add_library(vitrail_core STATIC
   deltat.cpp
   error.cpp
   exposure.cpp
+  false_color.cpp
   fidelity.cpp
   frame.cpp
   glass.cpp
@@ -32,12 +33,27 @@ add_library(vitrail_core STATIC
   spectrum.cpp
   text.cpp
   tone_map.cpp
+  toml_guard.cpp
   window_geometry.cpp
   windows.cpp
+  svg_design.cpp
+  svg_path.cpp
   civil_time.cpp
+  csv.cpp
+  epw.cpp
+  perez_sky.cpp
+  sky_light.cpp
+  twilight.cpp
 )
 target_include_directories(vitrail_core PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated
                            ${GeographicLib_INCLUDE_DIRS})
-target_link_libraries(vitrail_core PUBLIC date::date-tz ${GeographicLib_LIBRARIES} glm::glm tomlplusplus::tomlplusplus
+target_link_libraries(vitrail_core PUBLIC TBB::tbb date::date-tz ${GeographicLib_LIBRARIES} glm::glm tomlplusplus::tomlplusplus
                       PRIVATE embree tinyobjloader::tinyobjloader vitrail_options)
 target_compile_definitions(vitrail_core PRIVATE VITRAIL_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# The installed data folder relative to the installed executable (top-level CMakeLists.txt installs both).
+file(RELATIVE_PATH _vitrail_data_rel "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_DATADIR}/vitrail/data")
+set_property(SOURCE data_path.cpp APPEND PROPERTY COMPILE_DEFINITIONS VITRAIL_INSTALL_DATA_REL="${_vitrail_data_rel}")
+# SVG window designs (svg_design.cpp): pugixml for the XML, Clipper (libpolyclipping) for the pieces.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(vitrail_svg_libs REQUIRED IMPORTED_TARGET pugixml polyclipping)
+target_link_libraries(vitrail_core PRIVATE PkgConfig::vitrail_svg_libs)

@@ -62,7 +62,7 @@ struct Occlusion::Embree {
   // Occlusion of up to 16 rays from float origins along float directions (x, y, z arrays of 16);
   // returns a bit per ray that is blocked.
   std::uint32_t occluded16(const float* ox, const float* oy, const float* oz, const float* dx, const float* dy,
-                           const float* dz, int n) const {
+                           const float* dz, int n, const float* tfar = nullptr) const {
     alignas(64) RTCRay16 ray;
     alignas(64) int valid[16];
     for (int i = 0; i < 16; ++i) {
@@ -75,7 +75,7 @@ struct Occlusion::Embree {
       ray.dir_y[i] = on ? dy[i] : 0.f;
       ray.dir_z[i] = on ? dz[i] : 1.f;
       ray.tnear[i] = 0.f;
-      ray.tfar[i] = INFINITY;
+      ray.tfar[i] = on && tfar ? tfar[i] : INFINITY;
       ray.time[i] = 0.f;
       ray.mask[i] = 0xFFFFFFFFu;
       ray.id[i] = static_cast<unsigned>(i);
@@ -91,21 +91,55 @@ struct Occlusion::Embree {
     return blocked;
   }
 
-  // The coherent case of sun rays: up to 16 parallel rays along one direction.
-  std::uint32_t occluded16_parallel(const float* x, const float* y, const float* z, glm::vec3 d, int n) const {
-    float dx[16], dy[16], dz[16];
-    for (int i = 0; i < 16; ++i) dx[i] = d.x, dy[i] = d.y, dz[i] = d.z;
-    return occluded16(x, y, z, dx, dy, dz, n);
+  // The coherent case of sun rays: packets of up to 16 parallel rays along one direction. The
+  // direction and the fields no trace changes are written once per direction (the constructor);
+  // rtcOccluded16 writes only tfar, so each packet then fills only its origins, tfar and lane mask.
+  struct SunPacket {
+    alignas(64) RTCRay16 ray;
+    alignas(64) int valid[16];
+    RTCIntersectContext context;
+    explicit SunPacket(glm::vec3 d) {
+      for (int i = 0; i < 16; ++i) {
+        ray.org_x[i] = ray.org_y[i] = ray.org_z[i] = 0.f;
+        ray.dir_x[i] = d.x, ray.dir_y[i] = d.y, ray.dir_z[i] = d.z;
+        ray.tnear[i] = 0.f;
+        ray.time[i] = 0.f;
+        ray.mask[i] = 0xFFFFFFFFu;
+        ray.id[i] = static_cast<unsigned>(i);
+        ray.flags[i] = 0;
+      }
+      rtcInitIntersectContext(&context);
+      context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    }
+  };
+
+  // Up to 16 rays of `packet`'s direction from the float origins x, y, z; a bit per ray that is blocked.
+  std::uint32_t occluded(SunPacket& packet, const float* x, const float* y, const float* z, int n) const {
+    RTCRay16& ray = packet.ray;
+    std::copy_n(x, n, ray.org_x);
+    std::copy_n(y, n, ray.org_y);
+    std::copy_n(z, n, ray.org_z);
+    for (int i = 0; i < 16; ++i) {
+      packet.valid[i] = i < n ? -1 : 0;
+      ray.tfar[i] = INFINITY;
+    }
+    rtcOccluded16(packet.valid, scene, &packet.context, &ray);
+    std::uint32_t blocked = 0;
+    for (int i = 0; i < n; ++i)
+      if (ray.tfar[i] < 0.f) blocked |= 1u << i;  // Embree sets tfar = −inf on a hit
+    return blocked;
   }
 
-  // Up to 16 rays from double origins and directions (the sky-view rays, once per scene).
-  std::uint32_t occluded16(const glm::dvec3* o, const glm::dvec3* d, int n) const {
-    float ox[16], oy[16], oz[16], dx[16], dy[16], dz[16];
+  // Up to 16 rays from double origins and directions (the sky-view rays, once per scene), each to
+  // `tfar[i]` when given.
+  std::uint32_t occluded16(const glm::dvec3* o, const glm::dvec3* d, int n, const double* tfar = nullptr) const {
+    float ox[16], oy[16], oz[16], dx[16], dy[16], dz[16], tf[16];
     for (int i = 0; i < n; ++i) {
       ox[i] = static_cast<float>(o[i].x), oy[i] = static_cast<float>(o[i].y), oz[i] = static_cast<float>(o[i].z);
       dx[i] = static_cast<float>(d[i].x), dy[i] = static_cast<float>(d[i].y), dz[i] = static_cast<float>(d[i].z);
+      tf[i] = tfar ? static_cast<float>(tfar[i]) : INFINITY;
     }
-    return occluded16(ox, oy, oz, dx, dy, dz, n);
+    return occluded16(ox, oy, oz, dx, dy, dz, n, tf);
   }
 };
 
@@ -159,6 +193,11 @@ std::vector<glm::dvec3> sun_disk_directions(glm::dvec3 sun, int count) {
 
 // -------------------------------------------------------------------------------------- Occlusion
 
+int samples_for_area(int samples, double area_m2, int minimum) {
+  const double scaled = std::ceil(samples * std::max(0.0, area_m2) / kSampleReferenceArea);
+  return static_cast<int>(std::clamp(scaled, static_cast<double>(std::min(minimum, samples)), static_cast<double>(samples)));
+}
+
 Occlusion::Occlusion(const Scene& scene) : Occlusion(scene, scene.fidelity) {}
 
 Occlusion::Occlusion(const Scene& scene, const Fidelity& fidelity) : scene_(scene), fidelity_(fidelity) {
@@ -176,7 +215,10 @@ Occlusion::Occlusion(const Scene& scene, const Fidelity& fidelity) : scene_(scen
     const Window& w = scene.windows[static_cast<std::size_t>(pane.window)];
     PaneData& d = panes_[i];
     d.normal = w.frame.n;
-    for (const glm::dvec2& uv : stratified_points(pane.polygon, fidelity_.shadow_samples, w.came_width_mm / 2000.0, hash(pane.id))) {
+    const double area = std::abs(signed_area(pane.polygon));
+    const int shadow_samples = samples_for_area(fidelity_.shadow_samples, area, kMinShadowSamples);
+    const int sky_samples = samples_for_area(fidelity_.sky_samples, area, kMinSkySamples);
+    for (const glm::dvec2& uv : stratified_points(pane.polygon, shadow_samples, w.came_width_mm / 2000.0, hash(pane.id))) {
       d.points.push_back(w.frame.to_world(w.center, uv));
       const glm::dvec3 o = d.points.back() + kRayOffset * d.normal;  // origins are fixed: convert once
       d.origin_x.push_back(static_cast<float>(o.x));
@@ -187,15 +229,26 @@ Occlusion::Occlusion(const Scene& scene, const Fidelity& fidelity) : scene_(scen
     glm::dvec3 t1, t2;
     basis(d.normal, t1, t2);
     int total = 0, open = 0;
-    std::vector<glm::dvec3> origins, dirs;
-    for (const glm::dvec2& s : jittered_square(fidelity_.sky_samples, hash(pane.id) ^ 0x9e3779b97f4a7c15ull)) {
+    std::vector<glm::dvec3> origins, dirs, ground_origins, ground_dirs;
+    std::vector<double> ground_t;
+    for (const glm::dvec2& s : jittered_square(sky_samples, hash(pane.id) ^ 0x9e3779b97f4a7c15ull)) {
       const glm::dvec2 p = concentric(s.x, s.y);
       const glm::dvec3 dir = p.x * t1 + p.y * t2 + std::sqrt(std::max(0.0, 1 - p.x * p.x - p.y * p.y)) * d.normal;
       ++total;
-      if (dir.z <= 0) continue;  // the ground, not sky (no ground reflection is modelled)
+      const glm::dvec3 origin = d.points[static_cast<std::size_t>(total) % d.points.size()] + kRayOffset * d.normal;
+      if (dir.z <= 0) {  // toward the ground plane z = 0 (a horizontal direction never reaches it)
+        if (dir.z < 0) {
+          ground_origins.push_back(origin);
+          ground_dirs.push_back(dir);
+          ground_t.push_back(std::max(0.0, origin.z / -dir.z));
+        }
+        continue;
+      }
       d.sky_dirs.push_back(dir);
-      origins.push_back(d.points[static_cast<std::size_t>(total) % d.points.size()] + kRayOffset * d.normal);
+      origins.push_back(origin);
     }
+    d.directions = total;
+    ground_points(d, ground_origins, ground_dirs, ground_t, hash(pane.id));
     d.sky_open.assign(d.sky_dirs.size(), true);
     if (embree_) {
       for (std::size_t k = 0; k < d.sky_dirs.size(); k += 16) {
@@ -209,7 +262,56 @@ Occlusion::Occlusion(const Scene& scene, const Fidelity& fidelity) : scene_(scen
     d.sky_view = total > 0 ? static_cast<double>(open) / total : 0.0;
   });
   if (embree_)
-    for (const PaneData& d : panes_) sky_rays_ += d.sky_dirs.size();
+    for (const PaneData& d : panes_) {
+      sky_rays_ += d.sky_dirs.size();
+      ground_rays_ += d.ground_x.size() * (1 + kGroundSkySamples);
+    }
+}
+
+void Occlusion::ground_points(PaneData& d, const std::vector<glm::dvec3>& origins, const std::vector<glm::dvec3>& dirs,
+                              const std::vector<double>& t, std::uint64_t seed) const {
+  const double total = std::max(1, d.directions);
+  if (!embree_) {
+    d.ground_view = static_cast<double>(dirs.size()) / total;
+    d.ground_sky = d.ground_view;
+    return;
+  }
+  // Rays stop 1 mm short of the plane, so that a mesh face lying on z = 0 does not block them.
+  std::vector<double> tfar(t.size());
+  for (std::size_t k = 0; k < t.size(); ++k) tfar[k] = std::max(0.0, t[k] - 1e-3);
+  std::vector<glm::dvec3> reached;
+  for (std::size_t k = 0; k < dirs.size(); k += 16) {
+    const int n = static_cast<int>(std::min<std::size_t>(16, dirs.size() - k));
+    const std::uint32_t blocked = embree_->occluded16(&origins[k], &dirs[k], n, &tfar[k]);
+    for (int b = 0; b < n; ++b)
+      if (!(blocked & (1u << b))) {
+        const std::size_t i = k + static_cast<std::size_t>(b);
+        reached.push_back(origins[i] + t[i] * dirs[i]);
+      }
+  }
+  d.ground_view = static_cast<double>(reached.size()) / total;
+  // Each ground point's cosine-weighted sky view (up from the plane, lifted by 1 mm).
+  const std::vector<glm::dvec2> square = jittered_square(kGroundSkySamples, seed ^ 0x243f6a8885a308d3ull);
+  double sky = 0;
+  for (const glm::dvec3& g : reached) {
+    const glm::dvec3 o = g + glm::dvec3{0, 0, 1e-3};
+    std::vector<glm::dvec3> os, ds;
+    for (const glm::dvec2& s : square) {
+      const glm::dvec2 p = concentric(s.x, s.y);
+      os.push_back(o);
+      ds.push_back({p.x, p.y, std::sqrt(std::max(0.0, 1 - p.x * p.x - p.y * p.y))});
+    }
+    int open = 0;
+    for (std::size_t k = 0; k < ds.size(); k += 16) {
+      const int n = static_cast<int>(std::min<std::size_t>(16, ds.size() - k));
+      open += n - std::popcount(embree_->occluded16(&os[k], &ds[k], n));
+    }
+    sky += static_cast<double>(open) / static_cast<double>(ds.size());
+    d.ground_x.push_back(static_cast<float>(o.x));
+    d.ground_y.push_back(static_cast<float>(o.y));
+    d.ground_z.push_back(static_cast<float>(o.z));
+  }
+  d.ground_sky = sky / total;
 }
 
 Occlusion::~Occlusion() = default;
@@ -231,6 +333,25 @@ PaneVisibility Occlusion::pane_visibility(const PaneData& pane, glm::dvec3 sun, 
     }
     v.sky_illuminance_lux = all > 0 ? unobstructed_sky_lux * open / all : 0.0;
   }
+  v.ground_view = pane.ground_view;
+  v.ground_sky = pane.ground_sky;
+  if (sun.z > 0) {
+    if (!embree_) {
+      v.ground_sun = pane.ground_view;
+    } else {
+      // The ground points in sun: one packet of parallel rays per 16 points (no disk: the ground's
+      // shadow edges are not resolved at this sampling anyway).
+      std::uint64_t lit = 0;
+      const std::size_t points = pane.ground_x.size();
+      Embree::SunPacket packet{glm::vec3(sun)};
+      for (std::size_t k = 0; k < points; k += 16) {
+        const int n = static_cast<int>(std::min<std::size_t>(16, points - k));
+        const std::uint32_t blocked = embree_->occluded(packet, &pane.ground_x[k], &pane.ground_y[k], &pane.ground_z[k], n);
+        lit += static_cast<std::uint64_t>(n - std::popcount(blocked));
+      }
+      v.ground_sun = static_cast<double>(lit) / std::max(1, pane.directions);
+    }
+  }
   // No direct sun from behind the pane or from below the horizon: no rays.
   if (c <= 0 || sun.z <= 0) return v;
   if (!embree_) {
@@ -241,11 +362,10 @@ PaneVisibility Occlusion::pane_visibility(const PaneData& pane, glm::dvec3 sun, 
   std::uint64_t lit = 0, total = 0;
   const std::size_t points = pane.origin_x.size();
   for (const glm::dvec3& d : disk) {
-    const glm::vec3 dir(d);
+    Embree::SunPacket packet{glm::vec3(d)};
     for (std::size_t k = 0; k < points; k += 16) {
       const int n = static_cast<int>(std::min<std::size_t>(16, points - k));
-      const std::uint32_t blocked =
-          embree_->occluded16_parallel(&pane.origin_x[k], &pane.origin_y[k], &pane.origin_z[k], dir, n);
+      const std::uint32_t blocked = embree_->occluded(packet, &pane.origin_x[k], &pane.origin_y[k], &pane.origin_z[k], n);
       lit += static_cast<std::uint64_t>(n - std::popcount(blocked));
       total += static_cast<std::uint64_t>(n);
     }

@@ -6,6 +6,7 @@
 // built and no ray is cast; a pane facing away from the sun, or the sun below the horizon, costs no
 // rays. Ray origins are offset by kRayOffset along the pane's outward normal so that a pane never
 // shades itself and the wall it sits on (its centre is on the wall's outer face) never occludes it.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -18,9 +19,23 @@
 
 namespace vitrail {
 
+/// Sky-view rays from each ground point a pane sees (once per scene).
+inline constexpr int kGroundSkySamples = 16;
+
 /// Offset of ray origins along the outward normal, metres: far above float rounding at cathedral
 /// scale (1 ulp of 150 m is 1.5e-5 m) and far below any architectural detail.
 inline constexpr double kRayOffset = 1e-3;
+
+/// A drawn window has thousands of small pieces. A pane of at least this area (a 50 cm square, the
+/// size of the generated panes) gets the fidelity's shadow_samples and sky_samples; a smaller one
+/// proportionally fewer, at least kMinShadowSamples and kMinSkySamples. The rays per square metre of
+/// glass, and so a window's error, stay those of the knob; a small piece's own sunlit fraction is
+/// coarser (docs/accuracy.md "Occlusion").
+inline constexpr double kSampleReferenceArea = 0.25;
+inline constexpr int kMinShadowSamples = 4;
+inline constexpr int kMinSkySamples = 16;
+/// The samples of a pane of `area_m2` for a knob of `samples` per reference pane.
+int samples_for_area(int samples, double area_m2, int minimum);
 /// The sun's angular radius, degrees (mean apparent diameter 0.533°).
 inline constexpr double kSunRadiusDeg = 0.2665;
 
@@ -29,6 +44,16 @@ struct PaneVisibility {
   double sky_view = 0;             ///< cosine-weighted share of the pane's hemisphere that is open sky
   double sky_illuminance_lux = 0;  ///< CIE-sky illuminance on the pane with the building's blocking
   double incidence_deg = 0;        ///< angle between the sun and the outward normal (> 90: behind)
+  /// Ground light (docs/daylight.md "Ground"): of the pane's cosine-weighted hemisphere, the share that
+  /// reaches the ground plane (z = 0) without hitting the building: 1 − sky_view for a vertical pane in
+  /// open ground. The building's own surfaces are not reflectors (the share they take is dark).
+  double ground_view = 0;
+  /// The same share weighted by whether each ground point seen is in sun (for this frame's sun) and by
+  /// each point's own sky view: the pane's ground illuminance is ρ (E_beam,h · ground_sun +
+  /// D_v · ground_sky). Both equal ground_view without a building.
+  double ground_sun = 0, ground_sky = 0;
+  /// ρ (E_beam,h · ground_sun + D_v · ground_sky), lux; filled by FramePipeline (0 from evaluate()).
+  double ground_illuminance_lux = 0;
   std::uint64_t rays = 0;          ///< shadow rays cast for this pane this frame
 };
 
@@ -49,8 +74,16 @@ public:
   std::vector<PaneVisibility> evaluate(const Enu& sun, const CieSky* sky) const;
   /// Sample points of a pane (world, before the offset), for tests and the renderer.
   const std::vector<glm::dvec3>& sample_points(std::size_t pane) const { return panes_[pane].points; }
+  /// A pane's ground points as Embree origins (x, y, z; lifted 1 mm), tested toward the sun every frame
+  /// with the sun up (empty without a building).
+  std::array<const std::vector<float>*, 3> ground_origins(std::size_t pane) const {
+    const PaneData& d = panes_[pane];
+    return {&d.ground_x, &d.ground_y, &d.ground_z};
+  }
   /// Sky-view rays cast at construction (once per scene, not per frame).
   std::uint64_t sky_rays() const { return sky_rays_; }
+  /// Rays cast at construction for the ground points (toward the ground, and their sky views).
+  std::uint64_t ground_rays() const { return ground_rays_; }
 
   struct Embree;  // RAII over the device and scene (occlusion.cpp)
 
@@ -62,7 +95,15 @@ private:
     std::vector<glm::dvec3> sky_dirs;   // cosine-weighted about the normal, above the horizon
     std::vector<bool> sky_open;         // per direction: not blocked by the building
     double sky_view = 0;
+    double ground_view = 0;             // share of directions that reach the ground unblocked
+    // With a building: the ground points those directions reach, as Embree origins (lifted 1 mm), and
+    // each point's own cosine-weighted sky view; the sun test is per frame.
+    std::vector<float> ground_x, ground_y, ground_z;
+    double ground_sky = 0;              // Σ of the points' sky views / all directions
+    int directions = 0;
   };
+  void ground_points(PaneData& pane, const std::vector<glm::dvec3>& origins, const std::vector<glm::dvec3>& dirs,
+                     const std::vector<double>& t, std::uint64_t seed) const;
   PaneVisibility pane_visibility(const PaneData& pane, glm::dvec3 sun, const std::vector<glm::dvec3>& disk,
                                  const CieSky* sky, double unobstructed_sky_lux) const;
 
@@ -71,6 +112,7 @@ private:
   std::unique_ptr<Embree> embree_;
   std::vector<PaneData> panes_;
   std::uint64_t sky_rays_ = 0;
+  std::uint64_t ground_rays_ = 0;
   // The distinct window normals (windows of one facing share their unobstructed sky illuminance) and,
   // per window, the index of its normal there.
   std::vector<glm::dvec3> sky_normals_;

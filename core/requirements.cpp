@@ -1,5 +1,9 @@
 #include "core/requirements.h"
 
+#include <cmath>
+
+#include "core/occlusion.h"
+#include "core/polygon.h"
 #include "core/sky.h"
 
 namespace vitrail {
@@ -13,16 +17,23 @@ SceneRequirements requirements(const Scene& s) {
   r.spectral_samples = f.spectral_samples;
   const std::uint64_t panes = s.panes.size();
   if (r.occlusion) {
-    r.shadow_rays_per_frame = panes * static_cast<std::uint64_t>(f.shadow_samples) * static_cast<std::uint64_t>(f.sun_samples);
-    if (r.sky) r.sky_rays_per_scene = panes * static_cast<std::uint64_t>(f.sky_samples);
+    // As Occlusion samples them: per pane, by its area (samples_for_area).
+    std::uint64_t shadow = 0, sky = 0;
+    for (const Pane& p : s.panes) {
+      const double area = std::abs(signed_area(p.polygon));
+      shadow += static_cast<std::uint64_t>(samples_for_area(f.shadow_samples, area, kMinShadowSamples));
+      sky += static_cast<std::uint64_t>(samples_for_area(f.sky_samples, area, kMinSkySamples));
+    }
+    r.shadow_rays_per_frame = shadow * static_cast<std::uint64_t>(f.sun_samples);
+    if (r.sky) r.sky_rays_per_scene = sky;
   }
   r.list.push_back({"solar", true,
                     f.solar == SolarAlgorithm::spa ? "NREL SPA (±0.0003°)" : "fast Meeus algorithm (≤ 0.012°, docs/solar.md)"});
   r.list.push_back({"occlusion", r.occlusion,
                     r.occlusion ? "building mesh " + s.building->file.filename().string() + ", " +
                                       std::to_string(s.building->triangle_count()) + " triangles; " +
-                                      std::to_string(f.shadow_samples) + " pane samples × " + std::to_string(f.sun_samples) +
-                                      " sun-disk samples per sunlit pane"
+                                      std::to_string(f.shadow_samples) + " pane samples (per 0.25 m2, at least 4) × " +
+                                      std::to_string(f.sun_samples) + " sun-disk samples per sunlit pane"
                                 : std::string("no building mesh: every pane facing the sun is fully sunlit, no rays")});
   r.list.push_back({"sky", r.sky,
                     r.sky ? "CIE general sky type " + std::to_string(f.sky_type) + " (" + cie_sky_type(f.sky_type).description +

@@ -16,7 +16,9 @@
 #include "core/scene_toml.h"
 #include "core/sites.h"
 #include "core/spectrum.h"
+#include "core/svg_design.h"
 #include "core/text.h"
+#include "core/toml_guard.h"
 #include "core/windows.h"
 
 namespace vitrail {
@@ -81,6 +83,33 @@ Camera view_camera(const Scene& scene, const std::string& name) {
 
 std::filesystem::path default_scene_path() { return data_dir() / "scenes" / "st-vitus.toml"; }
 
+std::vector<std::string> bundled_scene_ids() {
+  std::vector<std::string> ids;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(data_dir() / "scenes", ec))
+    if (entry.path().extension() == ".toml" && entry.path().stem().string().front() != '.')
+      ids.push_back(entry.path().stem().string());
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+std::filesystem::path resolve_scene(std::string_view name) {
+  if (name.empty()) return default_scene_path();
+  const std::filesystem::path as_path{std::string(name)};
+  std::error_code ec;
+  // A path that exists, or one that cannot be looked at (a symlink loop): load_scene says which.
+  if (std::filesystem::exists(as_path, ec) || (ec && ec != std::errc::no_such_file_or_directory)) return as_path;
+  const std::vector<std::string> ids = bundled_scene_ids();
+  if (std::find(ids.begin(), ids.end(), name) != ids.end()) return data_dir() / "scenes" / (std::string(name) + ".toml");
+  std::string known;
+  for (const std::string& id : ids) known += (known.empty() ? "" : ", ") + id;
+  const bool looks_like_path = name.find('/') != std::string_view::npos || as_path.has_extension();
+  const std::string shown = "'" + clip_for_message(name) + "'";
+  if (looks_like_path) throw InputError(shown + ": scene file not found");
+  throw InputError("scene " + shown + ": no such file and no bundled scene of that id" +
+                   did_you_mean(name, ids) + " (bundled: " + known + ")");
+}
+
 namespace {
 
 struct Reader {
@@ -117,7 +146,7 @@ struct Reader {
     }
     const toml::table* t = node->as_table();
     if (!t) fail(node->source(), "'site' must be a bundled site id or a [site] table");
-    static const std::vector<std::string> keys = {"name", "latitude", "longitude", "elevation", "timezone"};
+    static const std::vector<std::string> keys = {"name", "latitude", "longitude", "elevation", "timezone", "albedo"};
     check_keys(file, *t, keys, "[site]");
     s.name = string(file, *t, "name").value_or("unnamed site");
     s.observer.latitude_deg = required_number(file, *t, "latitude", "[site]");
@@ -126,7 +155,39 @@ struct Reader {
     s.zone = required_string(file, *t, "timezone", "[site]");
     if (const auto p = s.observer.problem()) fail(at(*t, p->field.c_str()), p->field + ": " + p->message);
     located(*t, "timezone", [&] { return Zone::parse(s.zone); });
+    albedo(*t, s);
     return s;
+  }
+
+  // `albedo = 0.2` or `albedo = "ground.csv"` (wavelength,reflectance) in [site].
+  void albedo(const toml::table& t, SceneSite& s) const {
+    const toml::node* n = t.get("albedo");
+    if (!n) return;
+    if (n->is_number()) {
+      const double r = *n->value<double>();
+      if (!(r >= 0 && r <= 1)) fail(n->source(), "albedo " + round_trip(r) + " must be in [0, 1]");
+      s.albedo = SampledSpectrum{{300.0, 4000.0}, {r, r}};
+      s.albedo_source = round_trip(r);
+      return;
+    }
+    if (!n->is_string()) fail(n->source(), "'albedo' must be a reflectance in [0, 1] or a spectrum CSV path");
+    const std::filesystem::path path = dir / n->as_string()->get();
+    if (!std::filesystem::exists(path)) fail(n->source(), "albedo spectrum '" + path.string() + "' not found");
+    const std::vector<SpectrumTable> tables = located(t, "albedo", [&] { return read_spectrum_csv(path.string(), 1); });
+    const SpectrumTable& r = tables.at(0);
+    SampledSpectrum a;
+    // Held flat from 300 nm to 4000 nm beyond the file's own range (SPCTRAL2's wavelengths).
+    if (r.wavelength_nm.front() > 300) a.wavelength_nm.push_back(300), a.value.push_back(r.value.front());
+    for (std::size_t i = 0; i < r.value.size(); ++i) {
+      if (!(r.value[i] >= 0 && r.value[i] <= 1))
+        fail(n->source(), path.string() + ": reflectance " + round_trip(r.value[i]) + " at " + round_trip(r.wavelength_nm[i]) +
+                              " nm must be in [0, 1]");
+      a.wavelength_nm.push_back(r.wavelength_nm[i]);
+      a.value.push_back(r.value[i]);
+    }
+    if (r.wavelength_nm.back() < 4000) a.wavelength_nm.push_back(4000), a.value.push_back(r.value.back());
+    s.albedo = std::move(a);
+    s.albedo_source = n->as_string()->get();
   }
 
   // The mesh of [building] or [interior]: the file and how its coordinates map to ENU.
@@ -253,6 +314,8 @@ struct Reader {
     else if (layout == "grid") keys.insert(keys.end(), {"width", "height", "rows", "columns"});
     else if (!layout.empty())
       fail(at(t, "layout"), "unknown layout '" + layout + "'" + did_you_mean(layout, layouts) + ": expected lancet, rose or grid");
+    const bool svg = t.contains("svg");
+    if (svg) keys.insert(keys.end(), {"svg", "width", "height", "units", "chord_error", "colors"});
     check_keys(file, t, keys, "[[window]]");
     w.name = required_string(file, t, "name", "[[window]]");
     const std::string context = "[[window]] '" + w.name + "'";
@@ -268,24 +331,28 @@ struct Reader {
     w.came_width_mm = number(file, t, "came_width").value_or(8.0);
     if (!(w.came_width_mm >= 0 && w.came_width_mm <= 200)) fail(at(t, "came_width"), "came_width must be in [0, 200] mm");
     w.frame = WindowFrame::from(w.facing_azimuth_deg, w.tilt_deg);
-    w.layout = layout.empty() ? "panes" : layout;
+    w.layout = svg ? "svg" : layout.empty() ? "panes" : layout;
 
     // Panes: from a generator with a palette, or explicit.
     std::vector<std::pair<std::string, Polygon>> outlines;
     std::vector<std::string> glasses;
     const toml::node* pane_node = t.get("pane");
     if (!layout.empty() && pane_node) fail(pane_node->source(), context + ": give either a layout or [[window.pane]]s, not both");
-    if (layout.empty()) {
+    if (svg) {
+      if (!layout.empty()) fail(at(t, "svg"), context + ": give either a layout or an svg design, not both");
+      if (pane_node) fail(pane_node->source(), context + ": give either an svg design or [[window.pane]]s, not both");
+      svg_window(t, context, w, outlines, glasses);
+    } else if (layout.empty()) {
       const toml::array* panes = pane_node ? pane_node->as_array() : nullptr;
       if (!panes || panes->empty()) fail(t.source(), context + " needs a layout or at least one [[window.pane]]");
+      std::set<std::string> seen_ids;
       for (const toml::node& pn : *panes) {
         const toml::table* p = pn.as_table();
         if (!p) fail(pn.source(), "[[window.pane]] must be a table");
         static const std::vector<std::string> pane_keys = {"id", "glass", "polygon"};
         check_keys(file, *p, pane_keys, "[[window.pane]]");
         const std::string id = required_string(file, *p, "id", "[[window.pane]] of '" + w.name + "'");
-        for (const auto& seen : outlines)
-          if (seen.first == id) fail(at(*p, "id"), "duplicate pane id '" + w.name + "/" + id + "'");
+        if (!seen_ids.insert(id).second) fail(at(*p, "id"), "duplicate pane id '" + w.name + "/" + id + "'");  // O(log n), not a scan
         const std::string glass = glass_name(*p, "glass", required_string(file, *p, "glass", "pane '" + w.name + "/" + id + "'"));
         const toml::node* poly = p->get("polygon");
         if (!poly) fail(p->source(), "pane '" + w.name + "/" + id + "' lacks the required key 'polygon'");
@@ -294,8 +361,9 @@ struct Reader {
         Polygon outline;
         for (const toml::node& v : *a) {
           const toml::array* uv = v.as_array();
-          if (!uv || uv->size() != 2 || !(*uv)[0].is_number() || !(*uv)[1].is_number())
-            fail(v.source(), "polygon points must be [u, v] pairs of numbers (metres)");
+          if (!uv || uv->size() != 2 || !(*uv)[0].is_number() || !(*uv)[1].is_number() ||
+              !std::isfinite(*(*uv)[0].value<double>()) || !std::isfinite(*(*uv)[1].value<double>()))
+            fail(v.source(), "polygon points must be [u, v] pairs of finite numbers (metres)");
           outline.push_back({*(*uv)[0].value<double>(), *(*uv)[1].value<double>()});
         }
         check_polygon(poly->source(), w.name + "/" + id, outline);
@@ -366,6 +434,59 @@ struct Reader {
     scene.windows.push_back(std::move(w));
   }
 
+  // `svg = "design.svg"` (core/svg_design.h): the size from width/height (metres) or units, the
+  // fill-colour table [window.colors], the chord error in mm; the design's came width unless the window
+  // gives one.
+  void svg_window(const toml::table& t, const std::string& context, Window& w,
+                  std::vector<std::pair<std::string, Polygon>>& outlines, std::vector<std::string>& glasses) const {
+    const std::string svg = required_string(file, t, "svg", context);
+    for (const char* key : {"glasses", "glass"})
+      if (t.contains(key)) fail(at(t, key), context + ": an svg window takes its glasses from the design (data-glass, [window.colors] or the fill)");
+    SvgOptions o;
+    o.width_m = number(file, t, "width");
+    o.height_m = number(file, t, "height");
+    for (const auto& [key, v] : {std::pair{"width", o.width_m}, std::pair{"height", o.height_m}})
+      if (v && !(*v > 0 && *v < 1000)) fail(at(t, key), std::string(key) + " must be in (0, 1000) metres");
+    if (const auto u = string(file, t, "units")) {
+      if (o.width_m || o.height_m) fail(at(t, "units"), context + ": give width/height or units, not both");
+      o.unit_m = svg_unit_metres(*u);
+      if (!o.unit_m) fail(at(t, "units"), "units '" + clip_for_message(*u) + "': expected mm, cm, m, in, pt, pc or px (one viewBox unit)");
+    }
+    if (const auto c = number(file, t, "chord_error")) {
+      if (!(*c >= 0.01 && *c <= 100)) fail(at(t, "chord_error"), "chord_error must be in [0.01, 100] mm");
+      o.chord_error_m = *c / 1000;
+    }
+    if (const toml::node* c = t.get("colors")) {
+      const toml::table* table = c->as_table();
+      if (!table) fail(c->source(), "'colors' must be a [window.colors] table of \"#rrggbb\" = \"glass\"");
+      for (auto&& [key, node] : *table) {
+        if (!parse_css_colour(key.str()))
+          fail(key.source(), "colour '" + clip_for_message(key.str()) + "': expected #rgb, #rrggbb, rgb(r, g, b) or a colour name");
+        if (!node.is_string()) fail(node.source(), "[window.colors] values must be glass names (strings)");
+        o.colors.emplace_back(std::string(key.str()), glass_name(*table, std::string(key.str()).c_str(), node.as_string()->get()));
+      }
+    }
+    const std::filesystem::path path = dir / svg;
+    if (!std::filesystem::exists(path)) fail(at(t, "svg"), "svg design '" + path.string() + "' not found");
+    SvgDesign d = load_svg_design(path, o);
+    if (!t.contains("came_width") && d.came_width_mm) {
+      if (!(*d.came_width_mm <= 200)) fail(at(t, "svg"), path.string() + ": its stroke gives cames of " + fixed(*d.came_width_mm, 1) + " mm (at most 200)");
+      w.came_width_mm = *d.came_width_mm;
+    }
+    WindowDesign info{path, d.colours, d.shapes, d.covered, d.slivers, d.holes_split, 0, 0};
+    bool first = true;
+    for (DesignPane& p : d.panes) {
+      if (p.came_width_mm) {
+        info.came_min_mm = first ? *p.came_width_mm : std::min(info.came_min_mm, *p.came_width_mm);
+        info.came_max_mm = first ? *p.came_width_mm : std::max(info.came_max_mm, *p.came_width_mm);
+        first = false;
+      }
+      outlines.emplace_back(std::move(p.id), std::move(p.polygon));
+      glasses.push_back(std::move(p.glass));
+    }
+    w.design = std::move(info);
+  }
+
   void check_polygon(const toml::source_region& where, const std::string& id, const Polygon& p) const {
     if (const auto problem = polygon_problem(p)) fail(where, "pane '" + id + "': polygon " + *problem);
   }
@@ -384,13 +505,18 @@ struct Reader {
 
   Fidelity fidelity(const toml::table& t) const {
     static const std::vector<std::string> keys = {"preset", "solar", "spectral", "shadow_samples", "sun_samples",
-                                                  "sky", "sky_type", "sky_samples"};
+                                                  "sky", "sky_type", "sky_samples", "texture"};
     check_keys(file, t, keys, "[fidelity]");
     Fidelity f = located(t, "preset", [&] { return Fidelity::preset_named(string(file, t, "preset").value_or("balanced")); });
     if (const auto s = string(file, t, "solar")) f.solar = located(t, "solar", [&] { return parse_solar_algorithm(*s); });
     if (const toml::node* s = t.get("spectral")) {
       if (s->is_string() && s->as_string()->get() == "rgb") f.spectral_samples = 0;
-      else if (s->is_integer()) f.spectral_samples = static_cast<int>(s->as_integer()->get());
+      else if (s->is_integer()) {
+        const long long n = s->as_integer()->get();
+        // Checked before the cast: 4294967312 would wrap to 16.
+        if (n < 4 || n > 81) fail(s->source(), "spectral: " + std::to_string(n) + " samples is outside 4..81 (or \"rgb\")");
+        f.spectral_samples = static_cast<int>(n);
+      }
       else fail(s->source(), "'spectral' must be \"rgb\" or a sample count 4..81");
     }
     const auto count = [&](const char* key, int& out) {
@@ -400,6 +526,10 @@ struct Reader {
     count("sun_samples", f.sun_samples);
     count("sky_type", f.sky_type);
     count("sky_samples", f.sky_samples);
+    if (const toml::node* x = t.get("texture")) {  // the glasses' texture (GlassTexture), on except in draft
+      if (!x->is_boolean()) fail(x->source(), "'texture' must be true or false");
+      f.texture = x->as_boolean()->get();
+    }
     if (const auto s = string(file, t, "sky")) {
       if (*s == "cie") f.sky = SkyModel::cie;
       else if (*s == "off") f.sky = SkyModel::off;
@@ -416,14 +546,20 @@ struct Reader {
 }  // namespace
 
 Scene load_scene(const std::filesystem::path& path) {
-  if (!std::filesystem::exists(path)) throw InputError(path.string() + ": scene file not found");
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  // A symlink loop, a directory or a device (/dev/zero) is bad input named for what it is.
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw InputError(path.string() + ": cannot read the scene file (" + ec.message() + ")");
+  if (!std::filesystem::exists(st)) throw InputError(path.string() + ": scene file not found");
+  if (std::filesystem::is_directory(st)) throw InputError(path.string() + ": the scene is a directory, not a TOML file");
+  if (!std::filesystem::is_regular_file(st)) throw InputError(path.string() + ": the scene is not a regular file (a device or a pipe?)");
+  return parse_scene(read_toml_file(path), path);
+}
+
+Scene parse_scene(std::string_view text, const std::filesystem::path& path) {
   Reader r{path.string(), path.parent_path()};
-  toml::table root;
-  try {
-    root = toml::parse_file(path.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(location(r.file, e.source()) + ": " + std::string(e.description()));
-  }
+  const toml::table root = parse_toml(text, r.file);  // core/toml_guard.h: depth and toml++'s blind spots
   static const std::vector<std::string> keys = {"site", "building", "interior", "window", "camera", "view", "fidelity"};
   check_keys(r.file, root, keys, "the scene");
   Scene scene;

@@ -10,10 +10,12 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/daylight.h"
 #include "core/fidelity.h"
 #include "core/mesh.h"
 #include "core/polygon.h"
 #include "core/solar.h"
+#include "core/svg_design.h"
 
 namespace vitrail {
 
@@ -33,15 +35,25 @@ struct WindowFrame {
   glm::dvec3 to_world(glm::dvec3 center, glm::dvec2 uv) const { return center + uv.x * u + uv.y * v; }
 };
 
+/// What an SVG window's design (core/svg_design.h) held and how its colours became glasses.
+struct WindowDesign {
+  std::filesystem::path file;
+  std::vector<DesignColour> colours;
+  int shapes = 0, covered = 0, slivers = 0, holes_split = 0;
+  /// Range of the per-shape came widths from the strokes (the renderer draws the window's one width).
+  double came_min_mm = 0, came_max_mm = 0;
+};
+
 struct Window {
   std::string name;
-  std::string layout;  ///< "lancet", "rose", "grid", or "panes" for explicit ones
+  std::string layout;  ///< "lancet", "rose", "grid", "svg", or "panes" for explicit ones
   glm::dvec3 center{0};
   double facing_azimuth_deg = 180;
   double tilt_deg = 90;
   double came_width_mm = 8;
   WindowFrame frame;
   std::vector<int> panes;  ///< indices into Scene::panes
+  std::optional<WindowDesign> design;  ///< svg windows only
 };
 
 struct Camera {
@@ -97,6 +109,10 @@ struct SceneSite {
   std::string name;
   Observer observer;
   std::string zone;  ///< IANA name or offset
+  /// The ground's reflectance ρ(λ) (`albedo` in [site]: a number, default 0.2, or a spectrum CSV
+  /// `wavelength,reflectance`), held flat beyond its ends; the ground plane is z = 0.
+  SampledSpectrum albedo{{300.0, 4000.0}, {0.2, 0.2}};
+  std::string albedo_source = "0.2";  ///< the number or the CSV path, as written
 };
 
 struct Scene {
@@ -121,7 +137,16 @@ std::vector<std::string> view_names(const Scene& scene);
 
 /// Loads and validates a scene file (glass names against the bundled library). Throws InputError.
 Scene load_scene(const std::filesystem::path& file);
+/// load_scene on text already read: `file` names it in messages and anchors its relative paths
+/// (meshes, spectra). The fuzz harness (tests/fuzz/fuzz_scene.cpp) enters here.
+Scene parse_scene(std::string_view text, const std::filesystem::path& file);
 /// The bundled default scene (data/scenes/st-vitus.toml).
 std::filesystem::path default_scene_path();
+/// The ids of the bundled scenes (data/scenes/*.toml without the extension), sorted.
+std::vector<std::string> bundled_scene_ids();
+/// What a user names a scene by: "" is the default scene; an existing file is itself; a bare id
+/// ("chartres") is the bundled scene of that id. Otherwise an InputError naming the user's text, the
+/// bundled ids and the closest one ("did you mean").
+std::filesystem::path resolve_scene(std::string_view name);
 
 }  // namespace vitrail

@@ -1,5 +1,6 @@
 #include "core/scene_toml.h"
 
+#include <cmath>
 #include <vector>
 
 #include "core/error.h"
@@ -29,14 +30,23 @@ const toml::node* find(const toml::table& t, const char* key) { return t.get(key
 std::optional<double> number(const std::string& file, const toml::table& t, const char* key) {
   const toml::node* n = find(t, key);
   if (!n) return std::nullopt;
-  if (const auto v = n->value<double>(); v && n->is_number()) return *v;
+  if (const auto v = n->value<double>(); v && n->is_number()) {
+    if (!std::isfinite(*v)) throw InputError(location(file, n->source()) + ": '" + key + "' must be a finite number (not nan or inf)");
+    return *v;
+  }
   throw InputError(location(file, n->source()) + ": '" + key + "' must be a number");
 }
 
 std::optional<long long> integer(const std::string& file, const toml::table& t, const char* key) {
   const toml::node* n = find(t, key);
   if (!n) return std::nullopt;
-  if (n->is_integer()) return n->as_integer()->get();
+  if (n->is_integer()) {
+    // Callers keep counts in an int: a larger value would wrap (4294967297 → 1).
+    const long long v = n->as_integer()->get();
+    if (v < -2147483647LL || v > 2147483647LL)
+      throw InputError(location(file, n->source()) + ": '" + key + "' = " + std::to_string(v) + " is outside the integer range ±2147483647");
+    return v;
+  }
   throw InputError(location(file, n->source()) + ": '" + key + "' must be an integer");
 }
 
@@ -68,6 +78,8 @@ std::optional<std::vector<double>> numbers(const std::string& file, const toml::
   std::vector<double> out;
   for (const toml::node& e : *a) {
     if (!e.is_number()) throw InputError(location(file, e.source()) + ": '" + key + "' must hold numbers only");
+    if (!std::isfinite(*e.value<double>()))
+      throw InputError(location(file, e.source()) + ": '" + key + "' must hold finite numbers (not nan or inf)");
     out.push_back(*e.value<double>());
   }
   return out;

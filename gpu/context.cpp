@@ -303,8 +303,13 @@ GlContext GlContext::window(int w, int h, const char* title, bool visible) {
     std::lock_guard lock(g_glfw_mutex);
     glfwSetErrorCallback([](int /*code*/, const char* description) { t_glfw_error = description ? description : "?"; });
     if (g_glfw_users == 0 && !glfwInit()) {
-      throw InputError("no window system: GLFW could not initialise (" + t_glfw_error +
-                       "); is DISPLAY or WAYLAND_DISPLAY set? Headless rendering needs no window");
+      const char* x = std::getenv("DISPLAY");
+      const char* wayland = std::getenv("WAYLAND_DISPLAY");
+      if ((!x || !*x) && (!wayland || !*wayland))
+        throw InputError("no X display: set DISPLAY or use xvfb-run (e.g. xvfb-run -a vitrail gui); render, "
+                         "timelapse and illuminance need no display");
+      throw InputError("no window system: GLFW could not open the display '" + std::string(x && *x ? x : wayland) +
+                       "' (" + t_glfw_error + "); check DISPLAY, or use xvfb-run");
     }
     ++g_glfw_users;
   }

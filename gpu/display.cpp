@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
+#include "core/error.h"
 #include "core/exposure.h"
 #include "core/spectrum.h"
 #include "core/tone_map.h"
@@ -16,7 +19,8 @@ Program display_program() {
   // The curve's constants come from core/tone_map.h, so the CPU and the GPU cannot drift apart;
   // "#line 2" keeps the compiler's line numbers those of the file.
   const Shader frag(GL_FRAGMENT_SHADER,
-                    shader_with_prelude(shaders::shader_source("display.frag"), tone_map_shader_defines() + "#line 2\n"),
+                    shader_with_prelude(shaders::shader_source("display.frag"),
+                                        tone_map_shader_defines() + false_color_shader_defines() + "#line 2\n"),
                     "display.frag");
   return Program({std::cref(vert), std::cref(frag)});
 }
@@ -25,6 +29,15 @@ Program display_program() {
 Display::Display() : program_(display_program()) {}
 
 void Display::draw(const Framebuffer& frame, const PixelRect& target, double ev100) const {
+  draw_rect(frame, target, ev100, nullptr);
+}
+
+void Display::draw_false_color(const Framebuffer& frame, const PixelRect& target, const FalseColorScale& scale) const {
+  draw_rect(frame, target, 0.0, &scale);
+}
+
+void Display::draw_rect(const Framebuffer& frame, const PixelRect& target, double ev100,
+                        const FalseColorScale* scale) const {
   const int w = std::min(target.width, frame.width()), h = std::min(target.height, frame.height());
   if (w <= 0 || h <= 0) return;
   glViewport(target.x, target.y, w, h);
@@ -35,6 +48,17 @@ void Display::draw(const Framebuffer& frame, const PixelRect& target, double ev1
   program_.use();
   glUniform2i(0, target.x, target.y);
   glUniform1f(1, static_cast<float>(kMaxLuminousEfficacy / saturation_luminance(ev100)));
+  glUniform1i(2, scale ? scale->bands() : 0);
+  if (scale) {
+    VITRAIL_CHECK(scale->bands() <= kMaxFalseColorBands);
+    glUniform1f(3, static_cast<float>(std::log10(scale->min_cd_m2())));
+    glUniform1f(4, static_cast<float>(scale->bands_per_decade));
+    glUniform1f(5, static_cast<float>(kMaxLuminousEfficacy));
+    std::vector<float> table;
+    for (int b = 0; b < scale->bands(); ++b)
+      for (std::uint8_t c : false_color_band_rgb8(b, *scale)) table.push_back(static_cast<float>(c) / 255.0f);
+    glUniform3fv(6, scale->bands(), table.data());
+  }
   glBindTextureUnit(0, frame.color_texture());
   empty_.bind();
   glDrawArrays(GL_TRIANGLES, 0, 3);

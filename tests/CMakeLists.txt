@@ -19,8 +19,14 @@ add_executable(test_core
   core/test_render_cpu.cpp
   core/test_window_geometry.cpp
   core/test_tone_map.cpp
+  core/test_false_color.cpp
   core/test_exposure.cpp
   core/test_interior.cpp
+  core/test_sky_light.cpp
+  core/test_epw.cpp
+  core/test_svg_design.cpp
+  core/test_toml_guard.cpp
+  core/test_csv.cpp
 )
 target_link_libraries(test_core PRIVATE vitrail_core GTest::gtest_main vitrail_options)
 target_compile_definitions(test_core PRIVATE VITRAIL_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")

@@ -3,12 +3,24 @@
 // through core/tone_map.h's display transform, line for line in float, so the GUI's viewport shows the
 // pixels `vitrail render --out x.png --exposure EV100` writes (within one 8-bit step: the unorm8
 // conversion of the 8-bit window rounds to nearest, GL 4.5 §2.3.5.2). Its constants are not copied here:
-// gpu/display.cpp inserts tone_map_shader_defines() (VITRAIL_TONE_WHITE, VITRAIL_LUMA) after #version.
+// gpu/display.cpp inserts tone_map_shader_defines() (VITRAIL_TONE_WHITE, VITRAIL_LUMA) and
+// false_color_shader_defines() (VITRAIL_FALSE_COLOR_MAX_BANDS) after #version.
 // Texel (x, y) of the frame lands on window pixel u_origin + (x, y): both count rows bottom-up, no flip.
 
 layout(binding = 0) uniform sampler2D u_frame;
 layout(location = 0) uniform ivec2 u_origin;  // the viewport's lower-left corner, window pixels
 layout(location = 1) uniform float u_scale;   // 683 lm/W / L_max: radiance → x of the curve
+// False colour (core/false_color.h), when u_fc_bands > 0: band b = floor(u_fc_per_decade · (log10 Y −
+// u_fc_log_min)) of the luminance Y = 683 lm/W · (VITRAIL_LUMA · radiance), coloured from u_fc_table,
+// the CPU's 8-bit band colours; black below the scale, white above it.
+layout(location = 2) uniform int u_fc_bands;
+layout(location = 3) uniform float u_fc_log_min;
+layout(location = 4) uniform float u_fc_per_decade;
+layout(location = 5) uniform float u_fc_efficacy;  // 683 lm/W
+#ifndef VITRAIL_FALSE_COLOR_MAX_BANDS
+#define VITRAIL_FALSE_COLOR_MAX_BANDS 1  // compiled on its own (glslangValidator); gpu/display.cpp injects the size
+#endif
+layout(location = 6) uniform vec3 u_fc_table[VITRAIL_FALSE_COLOR_MAX_BANDS];
 
 layout(location = 0) out vec4 o_color;
 
@@ -36,6 +48,16 @@ vec3 tone_map(vec3 c) { return vec3(1.0, 0.0, 1.0); }
 
 void main() {
   const vec3 rgb = texelFetch(u_frame, ivec2(gl_FragCoord.xy) - u_origin, 0).rgb;
+  if (u_fc_bands > 0) {
+#ifdef VITRAIL_LUMA
+    const float y = u_fc_efficacy * dot(VITRAIL_LUMA, rgb);
+#else
+    const float y = 0.0;
+#endif
+    const float x = y > 0.0 ? u_fc_per_decade * (log2(y) * 0.30102999566 - u_fc_log_min) : -1.0;
+    o_color = vec4(x < 0.0 ? vec3(0.0) : x >= float(u_fc_bands) ? vec3(1.0) : u_fc_table[clamp(int(floor(x)), 0, VITRAIL_FALSE_COLOR_MAX_BANDS - 1)], 1.0);
+    return;
+  }
   const vec3 d = tone_map(rgb * u_scale);
   o_color = vec4(srgb_encode(d.r), srgb_encode(d.g), srgb_encode(d.b), 1.0);
 }

@@ -165,7 +165,10 @@ TEST(Panes, InnerPointLiesInsideThePaneAwayFromItsCames) {
     EXPECT_NEAR(glm::dot(d, w.frame.n), 0.0, 1e-9) << p.id;  // in the window's plane
     const glm::dvec2 uv{glm::dot(d, w.frame.u), glm::dot(d, w.frame.v)};
     EXPECT_TRUE(contains(p.polygon, uv)) << p.id;
-    EXPECT_GT(distance_to_border(p.polygon, uv), 0.5 * w.came_width_mm / 1000) << p.id;
+    // Away from the cames wherever the piece has room for it (a sliver of a drawn design may not).
+    double room = 0;
+    for (const glm::dvec2& s : stratified_points(p.polygon, 256, 0.0, 11)) room = std::max(room, distance_to_border(p.polygon, s));
+    EXPECT_GE(distance_to_border(p.polygon, uv), std::min(0.5 * w.came_width_mm / 1000, 0.8 * room)) << p.id;
   }
 }
 
@@ -173,7 +176,7 @@ TEST(DaySeries, MatchesTheSeriesFramesAndFindsTheBrightestInstant) {
   const Scene scene = load_scene(kScenes / "facings.toml");
   const FramePipeline pipeline(scene);
   const Zone zone = Zone::parse(scene.site.zone);
-  const auto s = compute_day_series(pipeline, {2026, 6, 21}, zone, minutes{30});
+  const auto s = compute_day_series(pipeline, {2026, 12, 21}, zone, minutes{30});
   ASSERT_TRUE(s.has_value());
   ASSERT_EQ(s->hours.size(), 48u);
   EXPECT_DOUBLE_EQ(s->hours.front(), 0.0);
@@ -191,7 +194,7 @@ TEST(DaySeries, MatchesTheSeriesFramesAndFindsTheBrightestInstant) {
   }
   EXPECT_EQ(s->brightest, best_i);
   EXPECT_GT(s->peak(0), 0.0);
-  EXPECT_EQ(s->luminance_cd_m2[0][0], 0.0);  // midnight in Prague in June: dark
+  EXPECT_EQ(s->luminance_cd_m2[0][0], 0.0);  // midnight in Prague in December: dark (in June, twilight)
   EXPECT_TRUE(s->key_cd_m2.empty());         // no meter, no keys
 }
 
@@ -199,7 +202,7 @@ TEST(DaySeries, MetersTheGlassInViewAtEveryInstant) {
   const Scene scene = load_scene(kScenes / "facings.toml");
   const FramePipeline pipeline(scene);
   const ExposureMeter meter(scene, scene.camera, pipeline.features(), 320, 180);
-  const auto s = compute_day_series(pipeline, {2026, 6, 21}, Zone::parse(scene.site.zone), hours{3}, nullptr, &meter);
+  const auto s = compute_day_series(pipeline, {2026, 12, 21}, Zone::parse(scene.site.zone), hours{3}, nullptr, &meter);
   ASSERT_TRUE(s.has_value());
   ASSERT_EQ(s->key_cd_m2.size(), s->hours.size());
   EXPECT_FALSE(s->key_cd_m2[0].has_value());  // midnight: no light
@@ -311,6 +314,44 @@ TEST(Script, ErrorsNameTheFileLineAndWhy) {
   EXPECT_EQ(message("play now"), "bad.txt:1: 'play' takes no arguments");
   EXPECT_EQ(message("key ctrl+x"), "bad.txt:1: key 'ctrl+x': expected [shift+]space, left, right, up, down, pageup or pagedown");
   EXPECT_EQ(message("# only comments\n   \n"), "(no error)");
+}
+
+// fuzz_gui_script's first finding (docs/fuzzing.md): a line holding only a vertical tab or a form feed
+// split into no words, and parse_action read words[0] of an empty vector.
+TEST(Script, LinesOfOtherWhitespaceAreBlank) {
+  const std::vector<ScriptLine> lines = parse_script("time 06:09\n\v\n \f \t\nquit\n", "s.txt");
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0].line, 1);
+  EXPECT_EQ(lines[1].line, 4);
+  EXPECT_TRUE(std::holds_alternative<action::Quit>(lines[1].action));
+}
+
+TEST(Script, FontScaleIsSetOrSteppedWithinItsRange) {
+  const std::vector<ScriptLine> lines = parse_script("font-scale 1.5\nfont-scale +\nfont-scale -\n", "s.txt");
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(std::get<action::FontScale>(lines[0].action).scale, std::optional(1.5));
+  EXPECT_EQ(std::get<action::FontScale>(lines[1].action).steps, 1);
+  EXPECT_FALSE(std::get<action::FontScale>(lines[1].action).scale.has_value());
+  EXPECT_EQ(std::get<action::FontScale>(lines[2].action).steps, -1);
+  const auto message = [](const std::string& text) {
+    try {
+      parse_script(text, "bad.txt");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(message("font-scale 4"), "bad.txt:1: font scale 4 is outside 0.5..3");
+  EXPECT_EQ(message("font-scale 0.4"), "bad.txt:1: font scale 0.4 is outside 0.5..3");
+  EXPECT_EQ(message("font-scale big"), "bad.txt:1: font scale 'big' is not a number");
+  EXPECT_EQ(message("font-scale"), "bad.txt:1: 'font-scale' takes a scale 0.5..3, or + or - (a step of 0.25, as Ctrl +/-)");
+  // Ctrl +/-: steps of 0.25 on the grid, clamped.
+  EXPECT_DOUBLE_EQ(step_font_scale(1.0, 1), 1.25);
+  EXPECT_DOUBLE_EQ(step_font_scale(1.0, -2), 0.5);
+  EXPECT_DOUBLE_EQ(step_font_scale(0.5, -1), 0.5);
+  EXPECT_DOUBLE_EQ(step_font_scale(3.0, 1), 3.0);
+  EXPECT_DOUBLE_EQ(step_font_scale(1.3, 1), 1.5);
+  EXPECT_DOUBLE_EQ(step_font_scale(1.3, -1), 1.0);
 }
 
 TEST(Script, MissingFileIsInputError) {

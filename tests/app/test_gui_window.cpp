@@ -190,18 +190,81 @@ TEST_F(GuiWindow, HoverShowsThePaneAndClickPinsIt) {
   write("pin.txt",
         "time 18:00\n"
         "hover 5 5\n"  // the dark enclosure in the viewport's corner
-        "hover west-rose/center\n"
+        "hover south/glass\n"
         "click\n"
         "wait 1\n"
         "screenshot pinned.png\n"
         "quit\n");
-  const Result r = vitrail("gui --time 2026-06-21T12:00 --script pin.txt");
+  // The box room's one large pane (a bundled window's pieces are a few pixels across).
+  const Result r = vitrail("gui --scene '" + std::string(VITRAIL_TESTS_DIR) + "/scenes/box_cobalt.toml' --time 2026-06-21T12:00 --script pin.txt");
   expect_clean(r);
   EXPECT_NE(r.out.find("hover 5 5 | 2026-06-21T18:00:00+02:00 | no pane"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("| pane west-rose/center at"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("| pinned west-rose/center"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| pane south/glass at"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| pinned south/glass"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("screenshot pinned.png: 1280x720"), std::string::npos) << r.out;
   EXPECT_EQ(vitrail::testing::decode_png(dir_ / "pinned.png").width, 1280);
+}
+
+// Pixels of exactly `rgb` in the viewport rectangle of a screenshot, and their bounding box.
+struct Found {
+  std::size_t n = 0;
+  int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;
+};
+Found find_colour(const vitrail::testing::DecodedPng& png, const Viewport& v, int r, int g, int b) {
+  Found f;
+  for (int y = v.y; y < v.y + v.height; ++y)
+    for (int x = v.x; x < v.x + v.width; ++x) {
+      const unsigned char* p = png.rgb.data() + 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(png.width) + static_cast<std::size_t>(x));
+      if (p[0] == r && p[1] == g && p[2] == b) ++f.n, f.x0 = std::min(f.x0, x), f.y0 = std::min(f.y0, y), f.x1 = std::max(f.x1, x), f.y1 = std::max(f.y1, y);
+    }
+  return f;
+}
+
+TEST_F(GuiWindow, HoveredAndPinnedPanesAreOutlinedAndTheFontScales) {
+  // The box room's one pane (tests/scenes/box_cobalt.toml), straight ahead of the camera.
+  write("outline.txt",
+        "hover south/glass\n"
+        "wait 1\n"
+        "screenshot hovered.png\n"
+        "click\n"
+        "hover 5 5\n"  // the room's wall: nothing hovered, the pane stays pinned
+        "wait 1\n"
+        "screenshot pinned.png\n"
+        "unpin\n"
+        "font-scale 2\n"
+        "wait 2\n"
+        "screenshot plain.png\n"
+        "quit\n");
+  const Result r = vitrail("gui --scene '" + std::string(VITRAIL_TESTS_DIR) + "/scenes/box_cobalt.toml' --time 2026-06-21T12:00 --script outline.txt");
+  expect_clean(r);
+  int hx = 0, hy = 0;
+  const std::size_t at = r.out.find("| pane south/glass at ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  std::sscanf(r.out.c_str() + at, "| pane south/glass at %d %d", &hx, &hy);
+  const std::size_t first = r.out.find("screenshot hovered.png"), last = r.out.find("screenshot plain.png");
+  ASSERT_NE(last, std::string::npos) << r.out;
+  const Viewport v = viewport_of(r.out.substr(first)), v2 = viewport_of(r.out.substr(last));
+  const auto hovered = vitrail::testing::decode_png(dir_ / "hovered.png"), pinned = vitrail::testing::decode_png(dir_ / "pinned.png"),
+             plain = vitrail::testing::decode_png(dir_ / "plain.png");
+  // Hovered: a yellow outline (IM_COL32(255, 214, 0)) around the point the mouse is on.
+  const Found yellow = find_colour(hovered, v, 255, 214, 0);
+  EXPECT_GT(yellow.n, 100u);
+  EXPECT_LT(yellow.x0, hx);
+  EXPECT_GT(yellow.x1, hx);
+  EXPECT_LT(yellow.y0, hy);
+  EXPECT_GT(yellow.y1, hy);
+  // Pinned, not hovered: cyan (0, 220, 255) where the yellow was, no yellow.
+  const Found cyan = find_colour(pinned, v, 0, 220, 255);
+  EXPECT_GT(cyan.n, 100u);
+  EXPECT_NEAR(cyan.x0, yellow.x0, 3);
+  EXPECT_NEAR(cyan.y1, yellow.y1, 3);
+  EXPECT_EQ(find_colour(pinned, v, 255, 214, 0).n, 0u);
+  // Neither: no outline; font scale 2 doubled the left panel (340 -> 680 px).
+  EXPECT_EQ(find_colour(plain, v2, 255, 214, 0).n, 0u);
+  EXPECT_EQ(find_colour(plain, v2, 0, 220, 255).n, 0u);
+  EXPECT_EQ(v.x, 340);
+  EXPECT_EQ(v2.x, 680);
+  EXPECT_NE(r.out.find("font-scale 2 | 2026-06-21T12:00:00+02:00 | font scale 2.00"), std::string::npos) << r.out;
 }
 
 TEST_F(GuiWindow, OrbitAndZoomMoveTheViewAndResetRestoresIt) {

@@ -3,18 +3,19 @@
 //
 //   build/release/tests/bench/bench_occlusion                # speed
 //   build/release/tests/bench/bench_occlusion --accuracy     # error vs a 4096-sample reference
+//   build/release/tests/bench/bench_occlusion --side-by-side # the pass / raw Embree ratio of docs/performance.md
 #include "tests/bench/bench_main.h"
 
+#include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 
 #include <array>
-#include <atomic>
 #include <map>
 #include <memory>
-#include <thread>
 
 #include <embree3/rtcore.h>
 #include <glm/geometric.hpp>
@@ -22,6 +23,7 @@
 #include "core/civil_time.h"
 #include "core/data_path.h"
 #include "core/occlusion.h"
+#include "core/parallel.h"
 #include "core/scene.h"
 
 namespace {
@@ -60,73 +62,182 @@ void BM_OcclusionPass(benchmark::State& state) {
 }
 BENCHMARK(BM_OcclusionPass)->Arg(16)->Arg(64)->Arg(256)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The same rays, generated once, through rtcOccluded16 alone on one thread per pane batch.
+// The same rays through rtcOccluded16 alone: a BVH built with the pass's flags (one-thread device,
+// RTC_SCENE_FLAG_ROBUST, RTC_BUILD_QUALITY_HIGH), every packet of the frame generated once and kept,
+// and per frame only tfar reset before each call (rtcOccluded16 writes nothing else). The packets are
+// grouped by pane and spread over panes with the same parallel_for as the pass.
+class RawEmbree {
+ public:
+  RawEmbree(const Scene& s, const Fidelity& f) {
+    const Occlusion occ(s, f);
+    const glm::dvec3 sun{kSun.east, kSun.north, kSun.up};
+    const auto disk = sun_disk_directions(sun, f.sun_samples);
+    for (std::size_t i = 0; i < s.panes.size(); ++i) {
+      Pane& pane = panes_.emplace_back();
+      // The pass's work, in its order: every pane's ground points toward the sun (the ground light's
+      // sunlit share), then, for a pane facing the sun, per sun-disk direction packets of 16 points.
+      const auto ground = occ.ground_origins(i);
+      for (std::size_t base = 0; base < ground[0]->size(); base += 16) {
+        pane.push_back(packet(sun, base, ground[0]->size(), [&](std::size_t k) {
+          return glm::dvec3((*ground[0])[k], (*ground[1])[k], (*ground[2])[k]);
+        }));
+        pane.back().ground = true;
+      }
+      const glm::dvec3 n = s.windows[static_cast<std::size_t>(s.panes[i].window)].frame.n;
+      if (glm::dot(n, sun) <= 0) continue;
+      const auto& pts = occ.sample_points(i);
+      for (const glm::dvec3& d : disk)
+        for (std::size_t base = 0; base < pts.size(); base += 16)
+          pane.push_back(packet(d, base, pts.size(), [&](std::size_t k) { return pts[k] + kRayOffset * n; }));
+    }
+    for (const Pane& pane : panes_)
+      for (const Packet& p : pane) count(p);
+    device_ = rtcNewDevice("threads=1");
+    scene_ = rtcNewScene(device_);
+    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, s.building->vertices.size()));
+    for (std::size_t i = 0; i < s.building->vertices.size(); ++i)
+      v[3 * i] = s.building->vertices[i].x, v[3 * i + 1] = s.building->vertices[i].y, v[3 * i + 2] = s.building->vertices[i].z;
+    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, s.building->triangle_count()));
+    std::copy(s.building->triangles.begin(), s.building->triangles.end(), t);
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(scene_, g);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(scene_);
+  }
+  ~RawEmbree() {
+    rtcReleaseScene(scene_);
+    rtcReleaseDevice(device_);
+  }
+  RawEmbree(const RawEmbree&) = delete;
+  RawEmbree& operator=(const RawEmbree&) = delete;
+
+  struct Blocked {
+    std::uint64_t sun = 0, ground = 0;
+  };
+  // One frame: every packet traced; the blocked rays of the sun disk and of the ground points.
+  Blocked frame() {
+    std::vector<Blocked> blocked(panes_.size());
+    parallel_for(panes_.size(), [&](std::size_t i) {
+      RTCIntersectContext ctx;
+      rtcInitIntersectContext(&ctx);
+      ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+      for (Packet& p : panes_[i]) {
+        for (int k = 0; k < 16; ++k) p.ray.tfar[k] = INFINITY;
+        rtcOccluded16(p.valid, scene_, &ctx, &p.ray);
+        std::uint64_t& b = p.ground ? blocked[i].ground : blocked[i].sun;
+        for (int k = 0; k < 16; ++k) b += p.valid[k] && p.ray.tfar[k] < 0.f;
+      }
+    });
+    Blocked sum;
+    for (const Blocked& b : blocked) sum.sun += b.sun, sum.ground += b.ground;
+    return sum;
+  }
+  std::uint64_t sun_rays() const { return sun_rays_; }
+  std::uint64_t ground_rays() const { return ground_rays_; }
+
+ private:
+  struct Packet {
+    alignas(64) RTCRay16 ray;
+    alignas(64) int valid[16];
+    bool ground = false;
+  };
+  using Pane = std::vector<Packet>;
+  // A packet of direction d over points [base, min(base + 16, count)) given by point(k).
+  template <class Point>
+  Packet packet(glm::dvec3 d, std::size_t base, std::size_t count, Point point) {
+    Packet p;
+    for (std::size_t k = 0; k < 16; ++k) {
+      const bool on = base + k < count;
+      const glm::dvec3 o = on ? point(base + k) : glm::dvec3(0);
+      p.ray.org_x[k] = float(o.x), p.ray.org_y[k] = float(o.y), p.ray.org_z[k] = float(o.z);
+      p.ray.dir_x[k] = float(d.x), p.ray.dir_y[k] = float(d.y), p.ray.dir_z[k] = float(d.z);
+      p.ray.tnear[k] = 0, p.ray.time[k] = 0, p.ray.mask[k] = ~0u, p.ray.id[k] = unsigned(k), p.ray.flags[k] = 0;
+      p.valid[k] = on ? -1 : 0;
+    }
+    return p;
+  }
+  void count(const Packet& p) {
+    for (int k = 0; k < 16; ++k) (p.ground ? ground_rays_ : sun_rays_) += p.valid[k] ? 1 : 0;
+  }
+  std::vector<Pane> panes_;
+  std::uint64_t sun_rays_ = 0, ground_rays_ = 0;
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+};
+
 void BM_RawEmbree(benchmark::State& state) {
   const Scene& s = scene_named("st-vitus");
-  const Fidelity f = with_samples(s, static_cast<int>(state.range(0)), 4);
-  const Occlusion occ(s, f);
-  const glm::dvec3 sun{kSun.east, kSun.north, kSun.up};
-  const auto disk = sun_disk_directions(sun, f.sun_samples);
-  std::vector<RTCRay16> packets;
-  std::vector<std::array<int, 16>> valid;
-  for (std::size_t i = 0; i < s.panes.size(); ++i) {
-    const glm::dvec3 n = s.windows[static_cast<std::size_t>(s.panes[i].window)].frame.n;
-    if (glm::dot(n, sun) <= 0) continue;
-    // The same arrangement as the pass: per sun-disk direction, packets of 16 sample points.
-    const auto& pts = occ.sample_points(i);
-    for (const glm::dvec3& d : disk) {
-      for (std::size_t base = 0; base < pts.size(); base += 16) {
-        packets.emplace_back();
-        valid.push_back({});
-        RTCRay16& r = packets.back();
-        for (std::size_t k = 0; k < 16 && base + k < pts.size(); ++k) {
-          const glm::dvec3 o = pts[base + k] + kRayOffset * n;
-          r.org_x[k] = float(o.x), r.org_y[k] = float(o.y), r.org_z[k] = float(o.z);
-          r.dir_x[k] = float(d.x), r.dir_y[k] = float(d.y), r.dir_z[k] = float(d.z);
-          r.tnear[k] = 0, r.time[k] = 0, r.mask[k] = ~0u, r.id[k] = unsigned(k), r.flags[k] = 0;
-          valid.back()[k] = -1;
-        }
-      }
-    }
-  }
-  RTCDevice device = rtcNewDevice("threads=1");
-  RTCScene rscene = rtcNewScene(device);
-  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, s.building->vertices.size()));
-  std::memcpy(v, s.building->vertices.data(), s.building->vertices.size() * 12);
-  auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, s.building->triangle_count()));
-  std::copy(s.building->triangles.begin(), s.building->triangles.end(), t);
-  rtcCommitGeometry(g);
-  rtcAttachGeometry(rscene, g);
-  rtcReleaseGeometry(g);
-  rtcCommitScene(rscene);
+  RawEmbree raw(s, with_samples(s, static_cast<int>(state.range(0)), 4));
   std::uint64_t rays = 0;
   for (auto _ : state) {
-    // The parallel split our pass uses, over the packets.
-    std::atomic<std::size_t> next{0};
-    std::vector<std::thread> pool;
-    for (unsigned th = 0; th < std::max(1u, std::thread::hardware_concurrency()); ++th)
-      pool.emplace_back([&] {
-        RTCIntersectContext ctx;
-        rtcInitIntersectContext(&ctx);
-        ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-        for (std::size_t i; (i = next.fetch_add(1)) < packets.size();) {
-          alignas(64) RTCRay16 r = packets[i];
-          alignas(64) std::array<int, 16> on = valid[i];
-          for (int k = 0; k < 16; ++k) r.tfar[k] = INFINITY;
-          rtcOccluded16(on.data(), rscene, &ctx, &r);
-          benchmark::DoNotOptimize(r.tfar[0]);
-        }
-      });
-    for (auto& th : pool) th.join();
-    for (const auto& a : valid)
-      for (int x : a) rays += x ? 1 : 0;
+    benchmark::DoNotOptimize(raw.frame());
+    rays += raw.sun_rays() + raw.ground_rays();
   }
-  rtcReleaseScene(rscene);
-  rtcReleaseDevice(device);
   state.counters["rays/s"] = benchmark::Counter(static_cast<double>(rays), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RawEmbree)->Arg(16)->Arg(64)->Arg(256)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// `--side-by-side`: the pass against the raw loop in one process, with process CPU time per frame,
+// the median of 9 interleaved repetitions of 200 frames each (pass, raw, pass, raw, ...). The pass and
+// the raw loop must agree on the number of blocked rays, or the comparison is void.
+int side_by_side() {
+  const Scene& s = scene_named("st-vitus");
+  std::printf("St. Vitus, %zu panes, sun azimuth 225, elevation 35, 4 sun-disk samples; process CPU time per frame,\n"
+              "median of 9 interleaved repetitions x 200 frames\n\n", s.panes.size());
+  std::printf("| pane samples | rays per frame (sun disk + ground) | our pass | raw rtcOccluded16 | ratio (raw / ours) |\n|---|---|---|---|---|\n");
+  for (int samples : {16, 64, 256}) {
+    const Fidelity f = with_samples(s, samples, 4);
+    const Occlusion occ(s, f);
+    RawEmbree raw(s, f);
+    // The pass and the raw loop trace the same rays: the same sun-disk rays with the same blocked
+    // count, and the same ground points.
+    std::uint64_t ours_blocked = 0, ours_rays = 0;
+    const auto vis = occ.evaluate(kSun, nullptr);
+    for (const auto& v : vis) {
+      ours_rays += v.rays;
+      ours_blocked += static_cast<std::uint64_t>(std::llround((1.0 - v.sunlit_fraction) * static_cast<double>(v.rays)));
+    }
+    const RawEmbree::Blocked raw_blocked = raw.frame();
+    std::uint64_t ground_points = 0;
+    for (std::size_t i = 0; i < s.panes.size(); ++i) ground_points += occ.ground_origins(i)[0]->size();
+    if (ours_rays != raw.sun_rays() || ours_blocked != raw_blocked.sun || ground_points != raw.ground_rays()) {
+      std::printf("the pass (%llu rays, %llu blocked) and the raw loop (%llu rays, %llu blocked) disagree\n",
+                  static_cast<unsigned long long>(ours_rays), static_cast<unsigned long long>(ours_blocked),
+                  static_cast<unsigned long long>(raw.sun_rays()), static_cast<unsigned long long>(raw_blocked.sun));
+      return 1;
+    }
+    constexpr int kFrames = 200, kRepetitions = 9;
+    std::vector<double> ours, theirs;
+    for (int r = 0; r < kRepetitions; ++r) {
+      double t0 = process_cpu_seconds();
+      for (int k = 0; k < kFrames; ++k) benchmark::DoNotOptimize(occ.evaluate(kSun, nullptr).data());
+      ours.push_back((process_cpu_seconds() - t0) / kFrames);
+      t0 = process_cpu_seconds();
+      for (int k = 0; k < kFrames; ++k) benchmark::DoNotOptimize(raw.frame());
+      theirs.push_back((process_cpu_seconds() - t0) / kFrames);
+    }
+    const double a = median(ours), b = median(theirs);
+    std::printf("| %d | %llu + %llu | %.3f ms | %.3f ms | %.2f |\n", samples, static_cast<unsigned long long>(raw.sun_rays()),
+                static_cast<unsigned long long>(raw.ground_rays()), 1e3 * a,
+                1e3 * b, b / a);
+  }
+  return 0;
+}
 
 // Frame cost against the number of panes: the three bundled scenes at the balanced samples.
 void BM_OcclusionScenes(benchmark::State& state) {
@@ -186,4 +297,8 @@ int accuracy_table() {
 
 }  // namespace
 
-int main(int argc, char** argv) { return vitrail::bench::main(argc, argv, accuracy_table); }
+int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--side-by-side") == 0) return side_by_side();
+  return vitrail::bench::main(argc, argv, accuracy_table);
+}

@@ -30,6 +30,16 @@ endfunction()
 include(${CMAKE_CURRENT_SOURCE_DIR}/sun.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/glass.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/scene.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/toml_depth.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/render.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/gui.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/interior.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/svg.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sky.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/reliability.cmake)
+
+# The quick start's install and the README's "Using it" examples, run as written with the installed vitrail.
+add_test(NAME readme_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_examples.sh ${CMAKE_BINARY_DIR}
+         ${PROJECT_SOURCE_DIR})
+# Release only (label install, excluded by the asan test preset): it installs and runs whole commands.
+set_tests_properties(readme_examples PROPERTIES TIMEOUT 900 LABELS install)

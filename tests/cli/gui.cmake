@@ -10,3 +10,7 @@ vitrail_cli_test(cli_gui_bad_size ARGS gui --width 50 RC 2 STDERR "--width/--hei
 vitrail_cli_test(cli_gui_bad_site ARGS gui --site 91,0,UTC RC 2 STDERR "latitude 91\\.0000 is outside -90\\.\\.90")
 vitrail_cli_test(cli_gui_bad_fidelity ARGS gui --fidelity fast RC 2 STDERR "fast")
 vitrail_cli_test(cli_gui_dst_gap ARGS gui --time 2026-03-29T02:30:00 RC 2 STDERR "does not exist in Europe/Prague")
+# Without a display: one line saying what to do, exit 2 (not a GLFW internal).
+add_test(NAME cli_gui_no_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
+         ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:vitrail>" "-DARGS=gui|--quit-after-frames|1" "-DRC=2"
+         "-DSTDERR_REGEX=no X display: set DISPLAY or use xvfb-run" "-DSTDOUT_EMPTY=ON" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)

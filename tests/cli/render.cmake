@@ -38,3 +38,11 @@ if(FFMPEG)
   add_test(NAME cli_timelapse_mp4 COMMAND ${CMAKE_COMMAND} -E env bash -c
            "rm -rf '${RENDER_OUT}/mp4' && '$<TARGET_FILE:vitrail>' timelapse '${PROJECT_SOURCE_DIR}/tests/scenes/facings.toml' --date 2026-06-21 --from 12:00 --to 12:10 --step 1min --frames png,mp4 --width 64 --height 48 --out '${RENDER_OUT}/mp4' && test -s '${RENDER_OUT}/mp4/timelapse.mp4'")
 endif()
+
+# False colour (issue 12): PNG only, a bad range names the option and the text.
+vitrail_cli_test(cli_render_false_color_exr ARGS render --time 2026-06-21T12:00:00 --false-color --out f.exr RC 2
+  STDERR "--false-color: --out 'f\\.exr' must be a \\.png")
+vitrail_cli_test(cli_render_false_color_range ARGS render --time 2026-06-21T12:00:00 --false-color-range 1,50 --out f.png RC 2
+  STDERR "--false-color-range '1,50': MIN and MAX must be 1 to 12 whole decades apart")
+add_test(NAME cli_timelapse_framing COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:vitrail>
+         -DSCENE=${PROJECT_SOURCE_DIR}/tests/scenes/facings.toml -DWORK=${RENDER_OUT}/framing -P ${CMAKE_CURRENT_SOURCE_DIR}/framing.cmake)

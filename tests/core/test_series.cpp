@@ -96,7 +96,9 @@ TEST(Series, TotalsVarySmoothlyMinuteByMinuteWithoutOccluders) {
 }
 
 TEST(Series, OccluderEdgesAreTheOnlyJumps) {
-  // St. Vitus: minute steps; where a pane's luminance jumps, its sunlit fraction must have changed too.
+  // St. Vitus: minute steps; where a pane's luminance jumps, an occluder edge must have crossed it: its
+  // sunlit fraction changed, or the sunlit share of the ground it sees (the building's shadow on the
+  // ground moving over its ground points) moved its ground light by as much.
   const Scene s = load_scene(data_dir() / "scenes" / "st-vitus.toml");
   const Day d = day_of(s, {2026, 6, 21}, std::chrono::minutes{2});
   for (std::size_t pane = 0; pane < s.panes.size(); pane += 7) {
@@ -106,7 +108,13 @@ TEST(Series, OccluderEdgesAreTheOnlyJumps) {
       const PaneSample& a = d.frames[k - 1].panes[pane];
       const PaneSample& b = d.frames[k].panes[pane];
       if (std::abs(b.luminance_cd_m2 - a.luminance_cd_m2) > 0.1 * largest) {
-        EXPECT_GT(std::abs(b.sunlit_fraction - a.sunlit_fraction), 0.05) << s.panes[pane].id;
+        const bool sun_edge = std::abs(b.sunlit_fraction - a.sunlit_fraction) > 0.05;
+        const double ground_jump = std::abs(b.ground_illuminance_lux - a.ground_illuminance_lux);
+        const double total_jump = std::abs(b.illuminance_lux - a.illuminance_lux);
+        EXPECT_TRUE(sun_edge || ground_jump > 0.5 * total_jump)
+            << s.panes[pane].id << " at " << format_iso8601(d.t[k], Zone::utc()) << ": sunlit " << a.sunlit_fraction
+            << " -> " << b.sunlit_fraction << ", ground " << a.ground_illuminance_lux << " -> " << b.ground_illuminance_lux
+            << " lux of " << a.illuminance_lux << " -> " << b.illuminance_lux;
       }
     }
   }

@@ -1,6 +1,6 @@
 # test_gpu: the OpenGL layer (gpu/) on a headless EGL context, the embedded shaders, and the frame
 # outputs (app/image_io). Plus one glslangValidator run per shader stage file in gpu/shaders/.
-find_package(OpenEXR CONFIG REQUIRED)  # imported targets are directory-scoped; app/ found it too
+vitrail_find_openexr()  # imported targets are directory-scoped; app/ found it too
 add_executable(test_gpu
   test_gpu.cpp
   test_image_io.cpp

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/exposure.h"
+#include "core/false_color.h"
 #include "core/glass.h"
 #include "core/spectrum.h"
 #include "core/tone_map.h"
@@ -55,6 +56,29 @@ std::vector<Rgb> test_colours(double l_max) {
   return out;
 }
 
+// Draws `frame` with `draw` into an 8-bit target, as a window's default framebuffer, and reads it back (RGBA).
+template <class Draw>
+std::vector<std::uint8_t> show(const Framebuffer& frame, int w, int h, Draw draw) {
+  (void)frame;
+  GLuint texture = 0, fbo = 0;
+  glCreateTextures(GL_TEXTURE_2D, 1, &texture);
+  glTextureStorage2D(texture, 1, GL_RGBA8, w, h);
+  glCreateFramebuffers(1, &fbo);
+  glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, texture, 0);
+  EXPECT_EQ(glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER), static_cast<GLenum>(GL_FRAMEBUFFER_COMPLETE));
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  const Display display;
+  draw(display);
+  std::vector<std::uint8_t> shown(4 * static_cast<std::size_t>(w * h));
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, shown.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &fbo);
+  glDeleteTextures(1, &texture);
+  check_gl("display test");
+  return shown;
+}
+
 TEST_F(DisplayPass, ShowsWhatThePngWriterWritesWithinOneStep) {
   const double ev100 = 11.3;
   const double l_max = saturation_luminance(ev100);
@@ -70,23 +94,7 @@ TEST_F(DisplayPass, ShowsWhatThePngWriterWritesWithinOneStep) {
   const Framebuffer frame(w, h);
   glTextureSubImage2D(frame.color_texture(), 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, texels.data());
 
-  // An 8-bit target, as a window's default framebuffer.
-  GLuint texture = 0, fbo = 0;
-  glCreateTextures(GL_TEXTURE_2D, 1, &texture);
-  glTextureStorage2D(texture, 1, GL_RGBA8, w, h);
-  glCreateFramebuffers(1, &fbo);
-  glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, texture, 0);
-  ASSERT_EQ(glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER), static_cast<GLenum>(GL_FRAMEBUFFER_COMPLETE));
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  const Display display;
-  display.draw(frame, {0, 0, w, h}, ev100);
-  std::vector<std::uint8_t> shown(4 * static_cast<std::size_t>(w * h));
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, shown.data());
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glDeleteFramebuffers(1, &fbo);
-  glDeleteTextures(1, &texture);
-  check_gl("display test");
+  const std::vector<std::uint8_t> shown = show(frame, w, h, [&](const Display& d) { d.draw(frame, {0, 0, w, h}, ev100); });
 
   std::size_t off_by_one = 0, lit = 0;
   for (std::size_t i = 0; i < colours.size(); ++i) {
@@ -103,6 +111,49 @@ TEST_F(DisplayPass, ShowsWhatThePngWriterWritesWithinOneStep) {
   std::printf("[ display  ] %zu colours, %zu lit channels, %zu off by one\n", colours.size(), lit, off_by_one);
   EXPECT_GT(lit, colours.size());        // the image is mostly lit …
   EXPECT_LT(off_by_one, colours.size() / 20);  // … and float and double round alike almost everywhere
+}
+
+// False colour on the GPU shows the band the PNG writer draws (core/false_color.h) for every pixel but
+// those within float rounding of a band edge; every band, and below/above the scale, is exercised.
+TEST_F(DisplayPass, FalseColourShowsTheCpuBand) {
+  FalseColorScale scale;
+  scale.max_cd_m2 = 1e4;
+  scale.decades = 6;
+  scale.bands_per_decade = 2;
+  const int w = 256, h = 64;
+  std::vector<float> texels(4 * static_cast<std::size_t>(w * h), 0.0f);
+  std::vector<double> luminance(static_cast<std::size_t>(w * h));
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> decade(-3.5, 4.5), channel(0.05, 1.0);
+  for (std::size_t i = 0; i < luminance.size(); ++i) {
+    // A colour of luminance L in radiance units (the renderer's frame): photometric / 683.
+    const double target = std::pow(10.0, decade(random));
+    Rgb c{channel(random), channel(random), channel(random)};
+    const double y = kLuma[0] * c.r + kLuma[1] * c.g + kLuma[2] * c.b;
+    for (int k = 0; k < 3; ++k) texels[4 * i + k] = static_cast<float>((&c.r)[k] * target / y / kMaxLuminousEfficacy);
+    luminance[i] = kMaxLuminousEfficacy * (kLuma[0] * texels[4 * i] + kLuma[1] * texels[4 * i + 1] + kLuma[2] * texels[4 * i + 2]);
+  }
+  luminance[0] = 0, texels[0] = texels[1] = texels[2] = 0;  // no light: black
+  const Framebuffer frame(w, h);
+  glTextureSubImage2D(frame.color_texture(), 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, texels.data());
+  const auto shown = show(frame, w, h, [&](const Display& d) { d.draw_false_color(frame, {0, 0, w, h}, scale); });
+  std::size_t differ = 0, near_edge = 0;
+  std::vector<bool> seen(static_cast<std::size_t>(scale.bands() + 2), false);
+  for (std::size_t i = 0; i < luminance.size(); ++i) {
+    const int band = scale.band(luminance[i]);
+    seen[static_cast<std::size_t>(band + 1)] = true;
+    const auto cpu = false_color_band_rgb8(band, scale);
+    const bool same = shown[4 * i] == cpu[0] && shown[4 * i + 1] == cpu[1] && shown[4 * i + 2] == cpu[2];
+    if (same) continue;
+    ++differ;
+    // Only where float log10 can land on the other side of an edge: within 1e-5 decades of it.
+    const double x = scale.bands_per_decade * (std::log10(luminance[i]) - std::log10(scale.min_cd_m2()));
+    const bool edge = std::abs(x - std::round(x)) < 1e-5 * scale.bands_per_decade;
+    near_edge += edge;
+    EXPECT_TRUE(edge) << "pixel " << i << " luminance " << luminance[i] << " band " << band;
+  }
+  for (std::size_t b = 0; b < seen.size(); ++b) EXPECT_TRUE(seen[b]) << "band " << static_cast<int>(b) - 1 << " not exercised";
+  EXPECT_EQ(differ, near_edge);
 }
 
 }  // namespace

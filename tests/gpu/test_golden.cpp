@@ -34,7 +34,8 @@ TEST(Golden, FramesMatchTheirGoldenFiles) {
   const GlContext context = GlContext::headless();
   for (const Golden& g : cases) {
     const app::FrameImage golden = app::read_exr(std::filesystem::path(VITRAIL_TESTS_DIR) / "golden" / g.file);
-    const Scene scene = load_scene(data_dir() / "scenes" / (std::string(g.scene) + ".toml"));
+    Scene scene = load_scene(data_dir() / "scenes" / (std::string(g.scene) + ".toml"));
+    scene.interior.reset();  // as `render --no-interior` (regenerate.sh): no room light on the lead either
     FrameOptions o;
     o.optics = g.optics;
     o.spectral_samples = g.samples;

@@ -144,7 +144,8 @@ TEST(Context, WindowWithoutWindowSystemIsInputError) {
   if (display) setenv("DISPLAY", display->c_str(), 1);
   if (wayland) setenv("WAYLAND_DISPLAY", wayland->c_str(), 1);
   EXPECT_TRUE(input_error) << message;
-  EXPECT_NE(message.find("GLFW"), std::string::npos) << message;
+  // Either "no X display: set DISPLAY or use xvfb-run" or the display GLFW could not open, with the same advice.
+  EXPECT_NE(message.find("xvfb-run"), std::string::npos) << message;
 }
 
 // Run by ctest with the environment that breaks them (tests/gpu/CMakeLists.txt); skipped without it.

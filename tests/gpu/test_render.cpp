@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "core/civil_time.h"
 #include "core/data_path.h"
 #include "core/frame.h"
+#include "core/polygon.h"
 #include "core/render_cpu.h"
 #include "gpu/context.h"
 #include "gpu/renderer.h"
@@ -71,8 +73,22 @@ Comparison compare(const RenderedFrame& cpu, RenderedFrame gpu, std::size_t pane
   return c;
 }
 
-void check(const Scene& scene, const FrameOptions& options, const std::vector<Instant>& instants, const std::string& what,
+// The camera 3 m inside the window with the most glass, looking at its centre: a drawn design's pieces
+// (a bundled window has hundreds) are then many pixels across, so most pixels lie inside one and are
+// compared, not skipped as piece edges.
+Scene facing_its_largest_window(Scene scene) {
+  std::vector<double> glass(scene.windows.size(), 0.0);
+  for (const Pane& p : scene.panes) glass[static_cast<std::size_t>(p.window)] += std::abs(signed_area(p.polygon));
+  const Window& w = scene.windows[static_cast<std::size_t>(std::max_element(glass.begin(), glass.end()) - glass.begin())];
+  scene.camera.position = w.center - 3.0 * w.frame.n;
+  scene.camera.look_at = w.center;
+  scene.camera.fov_deg = 50;
+  return scene;
+}
+
+void check(const Scene& scene_in, const FrameOptions& options, const std::vector<Instant>& instants, const std::string& what,
            bool expect_light = true) {
+  const Scene scene = facing_its_largest_window(scene_in);
   const FramePipeline pipeline(scene, options);
   RenderFeatures features = pipeline.features();
   features.interior = false;  // the windows alone: the interior is held to its reference in test_interior
@@ -134,6 +150,116 @@ TEST_F(GpuVsCpu, AntiqueDetailAndSunBehindTheWindow) {
   o.detail.thickness_variation = 0.1;
   o.detail.ripple_rad = 0.02;
   check(chartres, o, day_instants(chartres, {2026, 6, 21}, {"10:00:00"}), "chartres with antique detail");
+}
+
+// A south window of two panes of one glass, 8 mm cames, seen from `distance` m (camera on the axis).
+Scene lead_scene(double distance, double fov, const char* glass) {
+  Scene s;
+  s.site.name = "test";
+  s.site.observer.latitude_deg = 50;
+  Window w;
+  w.name = "w";
+  w.center = {0, 0, 3};
+  w.came_width_mm = 8;
+  w.frame = WindowFrame::from(180, 90);
+  w.panes = {0, 1, 2};
+  s.windows = {w};
+  s.panes = {Pane{"w/l", glass, {{-1, -1}, {0, -1}, {0, 1}, {-1, 1}}, 0},
+             Pane{"w/r", glass, {{0, -1}, {1, -1}, {1, 0.2}, {0, 1}}, 0},
+             Pane{"w/t", glass, {{1, 0.2}, {1, 1}, {0, 1}}, 0}};
+  s.camera.position = w.center - distance * w.frame.n + glm::dvec3{0.3, 0, 0.2};
+  s.camera.look_at = w.center;
+  s.camera.fov_deg = fov;
+  return s;
+}
+
+// Every pixel where both show the same surface, edges included (the lead's anti-aliased pixels are
+// edges): |g − c| ≤ tol × the largest channel of the CPU frame's 3×3 neighbourhood.
+double worst_everywhere(const RenderedFrame& cpu, const RenderedFrame& gpu, std::size_t& compared) {
+  double worst = 0;
+  compared = 0;
+  for (int j = 0; j < cpu.height; ++j) {
+    for (int i = 0; i < cpu.width; ++i) {
+      const std::size_t k = cpu.index(i, j);
+      if (cpu.surface[k] != gpu.surface[k]) continue;
+      double scale = 0;
+      for (int d = 0; d < 9; ++d) {
+        const int x = std::clamp(i + d % 3 - 1, 0, cpu.width - 1), y = std::clamp(j + d / 3 - 1, 0, cpu.height - 1);
+        for (int c = 0; c < 3; ++c) scale = std::max(scale, std::abs(static_cast<double>(cpu.rgb[3 * cpu.index(x, y) + static_cast<std::size_t>(c)])));
+      }
+      if (scale <= 0) continue;
+      ++compared;
+      for (int c = 0; c < 3; ++c)
+        worst = std::max(worst, std::abs(gpu.rgb[3 * k + static_cast<std::size_t>(c)] - cpu.rgb[3 * k + static_cast<std::size_t>(c)]) / scale);
+    }
+  }
+  return worst;
+}
+
+TEST_F(GpuVsCpu, LeadCoverageAndGlassTextureNearAndFar) {
+  // Near (the cames several pixels wide, seeds resolved) and far (cames a fraction of a pixel, the
+  // texture filtered by the footprint): the lead's coverage, its profile and the texture agree with
+  // the CPU at every pixel, anti-aliased ones included.
+  for (const auto& [distance, fov] : {std::pair{0.8, 40.0}, {6.0, 40.0}, {60.0, 3.0}}) {
+    Scene s = lead_scene(distance, fov, "cobalt-blue");
+    const FramePipeline pipeline(s, {});
+    const RenderFeatures features = pipeline.features();
+    ASSERT_TRUE(features.cames && features.seeds && features.streaks && features.ripple && features.thickness_noise);
+    Renderer renderer(s, features, kWidth, kHeight);
+    Frame frame = pipeline.at(parse_iso8601("2026-06-21T12:00:00", Zone::utc()));
+    frame.lighting.lead = {0.5, 0.52, 0.55};  // no interior here: give the lead some light to compare
+    const RenderedFrame cpu = render_cpu(s, renderer.camera(), frame.lighting, features);
+    const RenderedFrame gpu = renderer.render(frame.lighting);
+    std::size_t mismatched = 0, lead = 0;
+    for (std::size_t k = 0; k < cpu.surface.size(); ++k) {
+      mismatched += cpu.surface[k] != gpu.surface[k] ? 1 : 0;
+      lead += cpu.surface[k] == kCameSurface ? 1 : 0;
+    }
+    std::size_t compared = 0;
+    const double worst = worst_everywhere(cpu, gpu, compared);
+    const std::string where = "distance " + std::to_string(distance);
+    std::printf("lead/texture at %.1f m: %zu compared, worst %.2e, %zu surface mismatches, %zu lead pixels\n", distance,
+                compared, worst, mismatched, lead);
+    EXPECT_LE(mismatched, cpu.surface.size() / 500) << where;  // pixel centres within float rounding of a border
+    EXPECT_GT(compared, static_cast<std::size_t>(kWidth * kHeight / 8)) << where;
+    EXPECT_LE(worst, 1e-3) << where;  // measured 1e-5
+    if (distance < 1) {
+      EXPECT_GT(lead, 200u) << where;  // the cames 2.5 pixels wide
+    }
+    const Comparison c = compare(cpu, gpu, s.panes.size());
+    EXPECT_LE(c.worst_pixel, 1e-3) << where;
+    EXPECT_LE(c.worst_pane, 1e-4) << where;
+  }
+}
+
+TEST_F(GpuVsCpu, HighlightMovesAsTheCameraOrbits) {
+  // The same frame from eyes along and off the lobe: the GPU shows the pane brightening and dimming
+  // with the eye exactly as the CPU reference does.
+  Scene s = lead_scene(4, 50, "cobalt-blue");
+  s.fidelity.texture = false;
+  const FramePipeline pipeline(s, {});
+  Renderer renderer(s, pipeline.features(), kWidth, kHeight);
+  const Frame frame = pipeline.at(parse_iso8601("2026-06-21T11:00:00", Zone::utc()));
+  const glm::dvec3 centre = s.windows[0].frame.to_world(s.windows[0].center, {-0.5, 0});
+  std::vector<double> means;
+  for (double off : {0.0, 0.8, 2.0}) {  // V at 0°, 11° and 27° from L′ at the pane's centre
+    Camera c;
+    c.position = centre + 4.0 * frame.lighting.lprime + glm::dvec3{off, 0, 0};
+    c.look_at = centre;
+    c.fov_deg = 50;
+    renderer.set_camera(c);
+    const RenderedFrame gpu = renderer.render(frame.lighting);
+    const RenderedFrame cpu = render_cpu(s, renderer.camera(), frame.lighting, pipeline.features());
+    const Comparison cmp = compare(cpu, gpu, s.panes.size());
+    EXPECT_EQ(cmp.surface_mismatches, 0u);
+    EXPECT_LE(cmp.worst_pixel, 1e-3);
+    EXPECT_LE(cmp.worst_pane, 1e-4);
+    const std::size_t k = gpu.index(kWidth / 2, kHeight / 2);  // the pane's centre, where the camera looks
+    ASSERT_EQ(gpu.surface[k], 0);
+    means.push_back(gpu.luminance[k]);
+  }
+  EXPECT_GT(means[0], 1.5 * means[1]);  // cos⁶⁰: 1, 0.31, 0.001 of the lobe over the diffuse glow
+  EXPECT_GT(means[1], 1.5 * means[2]);
 }
 
 TEST_F(GpuVsCpu, NightIsExactlyBlack) {
