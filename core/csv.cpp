@@ -201,4 +201,30 @@ bool read_bounded_line(std::istream& in, std::string& line, std::size_t max_byte
   return true;
 }
 
+std::vector<std::string> csv_split_line(std::string_view line, const std::string& where) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char ch = line[i];
+    if (quoted) {
+      if (ch == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (ch == '"') {
+        quoted = false;
+      } else {
+        fields.back() += ch;
+      }
+    } else if (ch == '"') {
+      quoted = true;
+    } else if (ch == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += ch;
+    }
+  }
+  if (quoted) throw InputError(where + ": unterminated quote");
+  return fields;
+}
+
 }  // namespace vitrail

@@ -88,6 +88,11 @@ std::string csv_field(std::string_view field);
 std::string csv_row(std::span<const std::string> fields);
 std::string csv_row(std::initializer_list<std::string_view> fields);
 
+/// The fields of one line that is already split off (a line-based format such as EPW, or a table
+/// read line by line): RFC 4180 quoting ("" for a quote inside), fields kept as written (not trimmed),
+/// an empty line is one empty field. InputError "WHERE: unterminated quote".
+std::vector<std::string> csv_split_line(std::string_view line, const std::string& where);
+
 /// std::getline with a cap: reads one line (LF or CRLF, the CR dropped) into `line`; false at the
 /// end of the input. A line over `max_bytes` is an InputError "WHERE:LINE: the line is longer than
 /// the limit of …". For the line-based formats that are not CSV (OBJ, scripts).

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/text.h"
 
@@ -88,31 +89,6 @@ constexpr std::array<const char*, kHeaderLines> kHeader{
 
 }  // namespace
 
-std::vector<std::string> epw_split_line(std::string_view line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char ch = line[i];
-    if (quoted) {
-      if (ch == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (ch == '"') {
-        quoted = false;
-      } else {
-        fields.back() += ch;
-      }
-    } else if (ch == '"') {
-      quoted = true;
-    } else if (ch == ',') {
-      fields.emplace_back();
-    } else {
-      fields.back() += ch;
-    }
-  }
-  if (quoted) throw InputError("unterminated quote");
-  return fields;
-}
 
 double precipitable_water_cm(double dew_point_c) { return std::exp(0.07 * dew_point_c - 0.075); }
 
@@ -142,11 +118,7 @@ EpwFile EpwFile::parse(std::string_view text, const std::string& name) {
     pos = end + 1;
     ++r.line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    try {
-      fields = epw_split_line(line);
-    } catch (const InputError& e) {
-      r.fail(e.what());
-    }
+    fields = csv_split_line(line, name + ":" + std::to_string(r.line_no));
     if (r.line_no <= kHeaderLines) {
       const char* want = kHeader[r.line_no - 1];
       if (trim(fields[0]) != want)

@@ -77,10 +77,6 @@ private:
   std::vector<EpwRecord> records_;
 };
 
-/// The fields of one line of an EPW file (RFC 4180: "..." quoting with "" inside). The one function to
-/// replace with core/csv.h's when it exists.
-std::vector<std::string> epw_split_line(std::string_view line);
-
 /// Precipitable water (cm) from the dew point (°C): W = exp(0.07 T_d − 0.075), Wright, Perez &
 /// Michalsky (1989), Solar Energy 42, 387, as used by Perez et al. (1990).
 double precipitable_water_cm(double dew_point_c);

@@ -11,6 +11,7 @@
 
 #include <GeographicLib/Math.hpp>
 
+#include "core/csv.h"
 #include "core/data_path.h"
 #include "core/error.h"
 #include "core/text.h"
@@ -23,32 +24,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// Fields of one CSV line; a field may be double-quoted (with "" for a quote inside).
-std::vector<std::string> split_csv(const std::string& line, const std::string& where) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char ch = line[i];
-    if (quoted) {
-      if (ch == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (ch == '"') {
-        quoted = false;
-      } else {
-        fields.back() += ch;
-      }
-    } else if (ch == '"') {
-      quoted = true;
-    } else if (ch == ',') {
-      fields.emplace_back();
-    } else {
-      fields.back() += ch;
-    }
-  }
-  if (quoted) throw InputError(where + ": unterminated quote");
-  return fields;
-}
 
 std::vector<CieSkyType> load_standard_skies() {
   const std::string path = data_file("sky/cie_general_sky.csv").string();
@@ -64,7 +39,7 @@ std::vector<CieSkyType> load_standard_skies() {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::string where = path + ":" + std::to_string(line_no);
     if (line_no > 1 && trim(line).empty()) continue;
-    const std::vector<std::string> f = split_csv(line, where);
+    const std::vector<std::string> f = csv_split_line(line, where);
     if (f.size() != header.size())
       throw InputError(where + ": expected " + std::to_string(header.size()) + " fields, found " +
                        std::to_string(f.size()));
