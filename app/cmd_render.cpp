@@ -51,8 +51,10 @@ void run(const RenderOptions& o) {
   if ((o.false_color || o.false_color_range) && ext != ".png")
     throw InputError("--false-color: --out '" + o.out + "' must be a .png (an EXR stays linear; its luminance.Y is the data)");
   const ExposureSetting exposure = parse_exposure(o.exposure);
-  const std::optional<FalseColorScale> false_color_range =
-      o.false_color_range ? std::optional(parse_false_color_range(*o.false_color_range)) : std::nullopt;
+  // Parsed before any work, so a bad range is the only output (a plain value: GCC 12 sees a
+  // std::optional<FalseColorScale> here as maybe-uninitialized).
+  const FalseColorScale false_color_range =
+      o.false_color_range ? parse_false_color_range(*o.false_color_range) : FalseColorScale{};
   Scene scene = load_chosen_scene(o.scene);
   scene.camera = view_camera(scene, o.view);
   gpu::InteriorOptions interior;
@@ -112,7 +114,7 @@ void run(const RenderOptions& o) {
     if (o.label)
       label = format_date(local_date(t, zone)) + " " + format_local_clock(t, zone, false) + " " + scene.site.zone +
               "\nsun azimuth " + fixed(sun.azimuth_deg, 1) + " deg, elevation " + fixed(sun.elevation_deg, 1) + " deg";
-    const FalseColorScale scale = false_color_range.value_or(false_color_scale_for_ev100(ev100));
+    const FalseColorScale scale = o.false_color_range ? false_color_range : false_color_scale_for_ev100(ev100);
     const bool black = write_png(o.out, image, ev100, label, o.false_color || o.false_color_range ? &scale : nullptr);
     if (black)
       std::fprintf(stderr, "vitrail: warning: %s is entirely black: %s\n", o.out.c_str(),

@@ -15,7 +15,6 @@ SceneRequirements requirements(const Scene& s) {
   r.sky = f.sky == SkyModel::cie;
   for (const Window& w : s.windows) r.cames = r.cames || w.came_width_mm > 0;
   r.spectral_samples = f.spectral_samples;
-  const std::uint64_t panes = s.panes.size();
   if (r.occlusion) {
     // As Occlusion samples them: per pane, by its area (samples_for_area).
     std::uint64_t shadow = 0, sky = 0;
