@@ -8,7 +8,12 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+// GCC 12's libstdc++ <regex> trips -Wmaybe-uninitialized inside std::function at -O1 with the
+// sanitizers (the asan preset), a known false positive in the library's own code, not in this file.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <regex>
+#pragma GCC diagnostic pop
 #include <sstream>
 
 #include "core/data_path.h"
