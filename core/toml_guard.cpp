@@ -26,7 +26,7 @@ public:
         while (i_ < s_.size() && s_[i_] != '\n') ++i_;
         continue;
       }
-      if (c == '"' || c == '\'') {
+      if ((c == '"' || c == '\'') && at_token_start()) {
         started_ = true;
         string();
         continue;
@@ -96,6 +96,21 @@ private:
         }
         break;
       }
+    }
+  }
+
+  // In valid TOML a quote opens a string only where a key or a value begins: after a blank, a line
+  // start, '=', ',', '[' or '{', or a key's '.'. Inside a token (19'9 …) toml++ is reading a number or a bare
+  // word, so what follows is not string text and is checked as any other character.
+  bool at_token_start() const {
+    if (i_ == 0 || (i_ == 3 && s_.substr(0, 3) == "\xEF\xBB\xBF")) return true;
+    switch (s_[i_ - 1]) {
+      case ' ': case '\t': case '\r': case '\n': case '=': case ',': case '[': case '{':
+        return true;
+      case '.':  // a dotted key's next part; in a value (2.'x') the dot belongs to a number
+        return mode_ != Mode::value;
+      default:
+        return false;
     }
   }
 

@@ -102,6 +102,16 @@ TEST(TomlGuard, NonAsciiOutsideStringsIsRefused) {
   EXPECT_NE(error_of("x = 1 \xFF").find("byte 0xFF"), std::string::npos);
 }
 
+// The fuzzer's reproducer of CI stop 17: a quote inside a number is not a string, so the U+FEC4 after
+// it is refused rather than handed to toml++ (which classified it and reached __builtin_unreachable).
+TEST(TomlGuard, AQuoteInsideATokenDoesNotOpenAString) {
+  EXPECT_EQ(error_of("# expect:  (5.5)\nsite = 19'9\xEF\xBB\x84-T07:2732:00Z\"st-vi\x9Dlass = \"clear-float\"\n"),
+            "t.toml:2:12: character U+FEC4 outside a string or comment (TOML allows only ASCII there: quote the key or the text)");
+  EXPECT_NE(error_of("x = ab\"\xC3\xA9\"").find("U+00E9"), std::string::npos);
+  EXPECT_NE(error_of("c = [0.0, 2.'\xC3\xA9]").find("t.toml:1:14: character U+00E9"), std::string::npos);
+  EXPECT_EQ(error_of("a.\"b\" = [\"c\",'d']\n[\"e\".'f']\ng = {h='i'}\n"), "");
+}
+
 TEST(TomlGuard, NonAsciiAfterAMultiLineBackslashIsRefused) {
   EXPECT_NE(error_of("x = \"\"\"\\\n  \xC3\xA9t\xC3\xA9\"\"\"").find("t.toml:2:3: character U+00E9 after a backslash"),
             std::string::npos);
