@@ -17,7 +17,6 @@ add_executable(vitrail
   cmd_render.cpp
   cmd_sun.cpp
   sun_batch.cpp
-  timelapse.cpp
   cmd_timelapse.cpp
   cmd_window.cpp
 )
@@ -32,10 +31,20 @@ add_library(vitrail_charts STATIC charts.cpp panes_chart.cpp heatmap.cpp illumin
 target_link_libraries(vitrail_charts PUBLIC vitrail_image_io PRIVATE vitrail_options)
 target_link_libraries(vitrail PRIVATE vitrail_charts)
 target_link_libraries(vitrail PRIVATE vitrail_gpu)
+# The series pass that the time-lapse engine and the GUI's day series share (core only, no GL).
+add_library(vitrail_series_pass STATIC series_pass.cpp)
+target_link_libraries(vitrail_series_pass PUBLIC vitrail_core PRIVATE vitrail_options)
+# The time-lapse engine: typed settings in (app/timelapse.h), run, series and frames passes, merge. The
+# CLI (cmd_timelapse.cpp) and the GUI's export call it; test_timelapse drives it directly.
+add_library(vitrail_timelapse STATIC timelapse.cpp timelapse_settings.cpp timelapse_common.cpp timelapse_frames.cpp
+            timelapse_merge.cpp)
+target_link_libraries(vitrail_timelapse PUBLIC vitrail_core vitrail_series_pass
+                      PRIVATE vitrail_charts vitrail_image_io vitrail_gpu nlohmann_json::nlohmann_json vitrail_options)
+target_link_libraries(vitrail PRIVATE vitrail_timelapse)
 # The GUI: its model (no window, no GL) is a library of its own so tests drive it directly; Dear ImGui
 # (Debian's libimgui.a holds the GLFW and OpenGL 3 backends) only for the window itself.
 add_library(vitrail_gui_model STATIC gui_model.cpp)
-target_link_libraries(vitrail_gui_model PUBLIC vitrail_core PRIVATE vitrail_options)
+target_link_libraries(vitrail_gui_model PUBLIC vitrail_core vitrail_series_pass PRIVATE vitrail_options)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(imgui REQUIRED IMPORTED_TARGET imgui)
 target_link_libraries(vitrail PRIVATE vitrail_gui_model PkgConfig::imgui)

@@ -1,23 +1,84 @@
-// `vitrail timelapse`: the product's main job — a day of a cathedral window (app/timelapse.h).
+// `vitrail timelapse`: the product's main job — a day of a cathedral window (app/timelapse.h). The
+// options' strings are parsed here, once, into the engine's typed TimelapseSettings.
 #include <memory>
 
 #include "app/commands.h"
 #include "app/gui_model.h"
+#include "app/image_io.h"
 #include "app/scene_option.h"
 #include "app/timelapse.h"
+#include "core/error.h"
+#include "core/text.h"
 
 namespace vitrail::app {
 
+namespace {
+
+// The command line as typed.
+struct TimelapseArgs {
+  std::string scene;
+  std::optional<std::string> site, date, from, to;
+  std::string step = "5min";
+  std::string out = "timelapse";
+  std::optional<std::string> fidelity;
+  std::string frames = "exr,png,mp4";
+  int width = 1280, height = 720;
+  std::string exposure = "auto-fixed";
+  bool false_color = false;
+  std::optional<std::string> false_color_range;
+  std::optional<double> fps;
+  std::string optics = "full";
+  std::optional<std::string> shard;
+  bool resume = false, force = false;
+  int jobs = 0;
+  std::vector<std::string> merge;
+  std::optional<std::string> sky, weather;
+};
+
+// The door: every string into its typed value, each bad one an InputError naming its option and text.
+TimelapseSettings settings_of(const TimelapseArgs& a) {
+  TimelapseSettings s;
+  s.out = a.out;
+  s.force = a.force;
+  for (const std::string& d : a.merge) s.merge.emplace_back(d);
+  if (!s.merge.empty()) return s;  // a merge takes its settings from the shards' manifests
+  s.frames = parse_frame_set(a.frames);
+  if (a.shard) s.shard = parse_shard(*a.shard);
+  s.exposure = parse_exposure(a.exposure);
+  check_image_size(a.width, a.height);
+  s.width = a.width, s.height = a.height;
+  if (a.jobs < 0 || a.jobs > 256) throw InputError("--jobs must be 0..256 (0: one per hardware thread)");
+  s.jobs = static_cast<unsigned>(a.jobs);
+  s.step = {parse_duration(a.step), a.step};
+  if (a.fps && !(*a.fps >= 1 && *a.fps <= 120)) throw InputError("--fps " + round_trip(*a.fps) + ": expected 1..120 instants a second");
+  s.fps = a.fps;
+  if (a.date) s.date = parse_date(*a.date);
+  if (a.from) s.from = parse_day_clock(*a.from, "from");
+  if (a.to) s.to = parse_day_clock(*a.to, "to");
+  if (a.fidelity) s.fidelity = Fidelity::preset_named(*a.fidelity);
+  s.optics = parse_optics_model(a.optics);
+  s.false_color = a.false_color;
+  if (a.false_color_range) s.false_color_range = Spelled<FalseColorScale>{parse_false_color_range(*a.false_color_range), *a.false_color_range};
+  s.sky = parse_sky_choice(a.sky, a.weather);
+  s.resume = a.resume;
+  s.scene = resolve_scene(a.scene);
+  if (a.site) s.site = gui::parse_site_spec(*a.site);
+  return s;
+}
+
+}  // namespace
+
 void add_timelapse_command(CLI::App& app) {
-  auto o = std::make_shared<TimelapseOptions>();
+  auto o = std::make_shared<TimelapseArgs>();
   CLI::App* cmd = app.add_subcommand("timelapse", "A day of the windows: per-pane series, charts, frames, manifest");
-  auto site = std::make_shared<std::optional<std::string>>();
-  add_scene_options(*cmd, o->scene, *site);
+  add_scene_options(*cmd, o->scene, o->site);
   cmd->add_option("--date", o->date, "Local date YYYY-MM-DD (default: today in the scene's zone)");
   cmd->add_option("--from", o->from, "First instant: local HH:MM or sunrise (default: sunrise - 1 h; the whole day in polar day/night)");
   cmd->add_option("--to", o->to, "Last instant, inclusive: local HH:MM or sunset (default: sunset + 1 h)");
   cmd->add_option("--step", o->step, "Time step: 1min, 5min, 1h, 00:10")->capture_default_str();
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
+  cmd->add_flag("--force", o->force,
+                "Replace an existing --out: the run writes into a temporary sibling that replaces it only when complete");
   cmd->add_option("--fidelity", o->fidelity, "draft, balanced or reference (default: the scene's)");
   cmd->add_option("--frames", o->frames, "Any of exr,png,mp4 (comma separated), or none")->capture_default_str();
   cmd->add_option("--width", o->width, "Frame width")->capture_default_str();
@@ -39,10 +100,7 @@ void add_timelapse_command(CLI::App& app) {
   cmd->add_flag("--resume", o->resume, "Continue a run in --out: skip complete frames (refuses if the settings differ)");
   cmd->add_option("--jobs", o->jobs, "Writer threads (0: one per hardware thread)")->capture_default_str();
   cmd->add_option("--merge", o->merge, "Merge these shard directories into --out")->expected(1, -1);
-  cmd->callback([o, site] {
-    if (*site) o->site = gui::parse_site_spec(**site);
-    run_timelapse(*o);
-  });
+  cmd->callback([o] { run_timelapse(settings_of(*o)); });
 }
 
 }  // namespace vitrail::app

@@ -212,24 +212,21 @@ ImVec2 GuiApp::project_to_window(const glm::dvec3& world) const {
   return ImVec2(static_cast<float>((viewport_.x + p.x) / fb_scale_), static_cast<float>((top + p.y) / fb_scale_));
 }
 
-TimelapseOptions GuiApp::export_options(const std::string& dir) const {
-  TimelapseOptions t;
-  t.scene = base_.file.string();
-  t.date = format_date(timeline_->date());
-  t.step = std::to_string(export_step_min_) + "min";
+TimelapseSettings GuiApp::export_options(const std::string& dir) const {
+  // The engine's typed settings, built from the GUI's own values (nothing formatted to be parsed back).
+  TimelapseSettings t;
+  t.scene = base_.file;
+  t.date = timeline_->date();
+  t.step = {std::chrono::minutes{export_step_min_}, std::to_string(export_step_min_) + "min"};
   t.out = dir;
-  if (!fidelity_.empty()) t.fidelity = fidelity_;
-  std::string frames;
-  for (auto [on, name] : {std::pair{export_exr_, "exr"}, std::pair{export_png_, "png"}, std::pair{export_mp4_, "mp4"}})
-    if (on) {
-      if (!frames.empty()) frames += ',';
-      frames += name;
-    }
-  t.frames = frames.empty() ? "none" : frames;
-  t.exposure = exposure_.to_string();
-  t.optics = std::string(to_string(optics_));
-  if (sky_.kind == SkyKind::epw && sky_.weather) t.weather = sky_.weather->name();  // the sky panel's choice
-  else if (sky_.kind != SkyKind::clear) t.sky = sky_.to_string();
+  if (!fidelity_.empty()) t.fidelity = Fidelity::preset_named(fidelity_);
+  t.frames = FrameSet{};
+  t.frames.set(FrameSet::exr, export_exr_);
+  t.frames.set(FrameSet::png, export_png_);
+  t.frames.set(FrameSet::mp4, export_mp4_);
+  t.exposure = exposure_;
+  t.optics = optics_;
+  t.sky = sky_;  // the sky panel's choice (an EPW sky holds its file)
   t.site = scene_.site;
   t.camera = camera_;
   t.jobs = 1;  // leave the other core to the GUI
@@ -312,6 +309,7 @@ void GuiApp::run() {
     refresh_frame();
     handle_viewport_input();
     draw_ui();
+    apply_pushed();   // what the panels and the viewport pushed
     refresh_frame();  // what the UI changed shows in this frame
     render_frame();
 

@@ -73,6 +73,17 @@ private:
   void adapt_exposure();
   const ExposureMeter& meter();
   void pin(int pane) { pinned_ = pane; }
+  // The one action path: the panels, the viewport's mouse and keys push actions (gui_model.h's Action,
+  // the script's own), apply_pushed() runs them once a frame, and the script runs its lines through the
+  // same apply(), so the script tests cover the clicks.
+  struct Applied {
+    bool next = true;   // the action is done (a scrub or a screenshot may take several frames)
+    std::string extra;  // for the script's log
+  };
+  Applied apply(const Action& todo);
+  void push(Action todo) { pushed_.push_back(std::move(todo)); }
+  void apply_pushed();  // each guarded: a refused one lands on the status line
+  std::vector<Action> pushed_;
   // per frame
   void run_script();
   void handle_viewport_input();
@@ -91,7 +102,7 @@ private:
   void capture(const std::string& path);
   void log_script(const ScriptLine& line, const std::string& extra = {});
   double ev100() const { return exposure_.automatic() ? auto_ev_.value_or(0.0) : exposure_.ev100; }
-  TimelapseOptions export_options(const std::string& dir) const;
+  TimelapseSettings export_options(const std::string& dir) const;
   int pick(ImVec2 mouse) const;
   ImVec2 project_to_window(const glm::dvec3& world) const;
 

@@ -8,6 +8,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "app/series_pass.h"
 #include "core/error.h"
 #include "core/series.h"
 #include "core/sites.h"
@@ -194,20 +195,23 @@ std::optional<DaySeries> compute_day_series(const FramePipeline& pipeline, Civil
   const std::size_t panes = pipeline.scene().panes.size();
   s.luminance_cd_m2.assign(panes, {});
   double brightest = -1;
-  for (Instant t = s.day.begin; t < s.day.end; t += step) {
-    if (cancel && cancel->load(std::memory_order_relaxed)) return std::nullopt;
-    const Frame frame = pipeline.at(t);
-    const SeriesFrame f = series_frame(pipeline, frame);
-    if (meter) s.key_cd_m2.push_back(meter->key(frame.lighting));
-    double total = 0;
-    for (std::size_t p = 0; p < panes; ++p) {
-      s.luminance_cd_m2[p].push_back(f.panes[p].luminance_cd_m2);
-      total += f.panes[p].luminance_cd_m2;
-    }
-    if (total > brightest) brightest = total, s.brightest = s.hours.size();
-    s.hours.push_back(hours_between(s.day.begin, t));
-    s.sun.push_back(f.sun);
-  }
+  // The engine's series pass (app/series_pass.h), over [day.begin, day.end) at `step`.
+  const bool whole = series_pass(
+      pipeline, instants_before(s.day.begin, s.day.end, step), meter,
+      [&](std::size_t) { return !(cancel && cancel->load(std::memory_order_relaxed)); }, nullptr,
+      [&](const SeriesInstant& in) {
+        const SeriesFrame& f = *in.series;
+        if (meter) s.key_cd_m2.push_back(in.key);
+        double total = 0;
+        for (std::size_t p = 0; p < panes; ++p) {
+          s.luminance_cd_m2[p].push_back(f.panes[p].luminance_cd_m2);
+          total += f.panes[p].luminance_cd_m2;
+        }
+        if (total > brightest) brightest = total, s.brightest = s.hours.size();
+        s.hours.push_back(hours_between(s.day.begin, in.t));
+        s.sun.push_back(f.sun);
+      });
+  if (!whole) return std::nullopt;
   return s;
 }
 

@@ -31,24 +31,17 @@ void GuiApp::handle_viewport_input() {
   hovered_ = inside && free_mouse ? pick(m) : -1;
   if (hovered_ != was && hovered_ >= 0) series_now_.reset();
   if (inside && !io.WantCaptureMouse) {
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2.0f)) {
-      camera_ = orbit(camera_, -0.25 * io.MouseDelta.x, 0.25 * io.MouseDelta.y);
-      renderer_->set_camera(camera_);
-      draw_dirty_ = true;
-    }
-    if (io.MouseWheel != 0) {
-      camera_ = zoom(camera_, std::exp(-0.1 * io.MouseWheel));
-      renderer_->set_camera(camera_);
-      draw_dirty_ = true;
-    }
+    // Each as the script's action (apply(), gui_script.cpp).
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2.0f)) push(action::Orbit{-0.25 * io.MouseDelta.x, 0.25 * io.MouseDelta.y});
+    if (io.MouseWheel != 0) push(action::Zoom{std::exp(-0.1 * io.MouseWheel)});
     // A click (released without a drag) pins the pane under the mouse.
-    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 4.0f) pin(hovered_);
+    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 4.0f) push(action::Click{});
   }
   // Ctrl + / Ctrl - / Ctrl 0: the font scale, also while a text field has the keyboard.
   if (io.KeyCtrl) {
-    if (ImGui::IsKeyPressed(GLFW_KEY_EQUAL) || ImGui::IsKeyPressed(GLFW_KEY_KP_ADD)) set_font_scale(step_font_scale(font_scale_, 1));
-    if (ImGui::IsKeyPressed(GLFW_KEY_MINUS) || ImGui::IsKeyPressed(GLFW_KEY_KP_SUBTRACT)) set_font_scale(step_font_scale(font_scale_, -1));
-    if (ImGui::IsKeyPressed(GLFW_KEY_0) || ImGui::IsKeyPressed(GLFW_KEY_KP_0)) set_font_scale(1.0);
+    if (ImGui::IsKeyPressed(GLFW_KEY_EQUAL) || ImGui::IsKeyPressed(GLFW_KEY_KP_ADD)) push(action::FontScale{std::nullopt, 1});
+    if (ImGui::IsKeyPressed(GLFW_KEY_MINUS) || ImGui::IsKeyPressed(GLFW_KEY_KP_SUBTRACT)) push(action::FontScale{std::nullopt, -1});
+    if (ImGui::IsKeyPressed(GLFW_KEY_0) || ImGui::IsKeyPressed(GLFW_KEY_KP_0)) push(action::FontScale{1.0, 0});
   }
   if (!io.WantCaptureKeyboard) {
     const std::pair<ImGuiKey, GuiKey> keys[] = {
@@ -56,7 +49,7 @@ void GuiApp::handle_viewport_input() {
         {ImGuiKey_UpArrow, GuiKey::up},    {ImGuiKey_DownArrow, GuiKey::down}, {ImGuiKey_PageUp, GuiKey::page_up},
         {ImGuiKey_PageDown, GuiKey::page_down}};
     for (const auto& [imgui_key, key] : keys)
-      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(imgui_key))) guarded([&] { press(*timeline_, key, io.KeyShift); });
+      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(imgui_key))) push(action::Key{key, io.KeyShift});
   }
 }
 
@@ -134,7 +127,7 @@ void GuiApp::draw_left_panel() {
       if (ImGui::Selectable(scene_label.c_str(), site_label_ == scene_label)) set_site(base_.site, scene_label);
       for (const BundledSite& s : bundled_sites()) {
         const std::string id(s.id);
-        if (ImGui::Selectable((id + " - " + std::string(s.name)).c_str(), site_label_ == id)) set_site(bundled_scene_site(id), id);
+        if (ImGui::Selectable((id + " - " + std::string(s.name)).c_str(), site_label_ == id)) push(action::Site{id});
       }
       ImGui::EndCombo();
     }
@@ -156,9 +149,9 @@ void GuiApp::draw_left_panel() {
   if (ImGui::CollapsingHeader("Quality and exposure", ImGuiTreeNodeFlags_DefaultOpen)) {
     const std::string scene_preset = "scene (" + base_.fidelity.preset + ")";
     if (ImGui::BeginCombo("fidelity", fidelity_.empty() ? scene_preset.c_str() : fidelity_.c_str())) {
-      if (ImGui::Selectable(scene_preset.c_str(), fidelity_.empty())) fidelity_.clear(), pipeline_dirty_ = true;
+      if (ImGui::Selectable(scene_preset.c_str(), fidelity_.empty())) push(action::FidelityPreset{""});  // the scene's
       for (const char* p : {"draft", "balanced", "reference"})
-        if (ImGui::Selectable(p, fidelity_ == p)) fidelity_ = p, pipeline_dirty_ = true;
+        if (ImGui::Selectable(p, fidelity_ == p)) push(action::FidelityPreset{p});
       ImGui::EndCombo();
     }
     int optics = optics_ == OpticsModel::paper ? 0 : 1;
@@ -167,7 +160,7 @@ void GuiApp::draw_left_panel() {
     bool changed = ImGui::RadioButton("paper (eq. 7)", &optics, 0);
     ImGui::SameLine();
     changed |= ImGui::RadioButton("full", &optics, 1);
-    if (changed) optics_ = optics == 0 ? OpticsModel::paper : OpticsModel::full, pipeline_dirty_ = true;
+    if (changed) push(action::Optics{optics == 0 ? OpticsModel::paper : OpticsModel::full});
     // The sky: clear | overcast | cie:N | epw, and a weather file's path (`--sky`, `--weather`).
     ImGui::InputText("sky", &sky_text_);
     ImGui::InputText("weather .epw", &weather_path_);
@@ -195,11 +188,15 @@ void GuiApp::draw_left_panel() {
       ExposureSetting e;
       e.mode = mode == 0 ? Mode::auto_fixed : mode == 1 ? Mode::adapt : Mode::fixed;
       e.ev100 = ev100();  // fixed starts from what is shown
-      set_exposure(e);
+      push(action::Exposure{e});
     }
     float ev = static_cast<float>(ev100());
     ImGui::BeginDisabled(exposure_.automatic());
-    if (ImGui::SliderFloat("EV100", &ev, 0.0f, 22.0f, "%.2f")) exposure_.ev100 = ev;
+    if (ImGui::SliderFloat("EV100", &ev, 0.0f, 22.0f, "%.2f")) {
+      ExposureSetting e = exposure_;
+      e.ev100 = ev;
+      push(action::Exposure{e});
+    }
     ImGui::EndDisabled();
     ImGui::Checkbox("false colour (log cd/m2)", &false_color_);
     if (false_color_) {
@@ -223,15 +220,11 @@ void GuiApp::draw_left_panel() {
       renderer_->set_camera(camera_);
       draw_dirty_ = true;
     }
-    if (ImGui::Button("Reset view")) {
-      camera_ = base_.camera;
-      renderer_->set_camera(camera_);
-      draw_dirty_ = true;
-    }
+    if (ImGui::Button("Reset view")) push(action::ResetView{});
     ImGui::TextDisabled("drag: orbit about the look-at point; wheel: zoom");
     float font = font_scale_;
     if (ImGui::SliderFloat("font scale", &font, static_cast<float>(kMinFontScale), static_cast<float>(kMaxFontScale), "%.2f"))
-      set_font_scale(font);
+      push(action::FontScale{font, 0});
     ImGui::TextDisabled("Ctrl +/- steps the font scale, Ctrl 0 resets it");
   }
 
@@ -240,7 +233,7 @@ void GuiApp::draw_left_panel() {
     if (shown >= 0) {
       if (hovered_ < 0) ImGui::TextDisabled("pinned");
       pane_details(shown);
-      if (pinned_ >= 0 && ImGui::SmallButton("unpin")) pin(-1);
+      if (pinned_ >= 0 && ImGui::SmallButton("unpin")) push(action::Unpin{});
     } else {
       ImGui::TextDisabled("hover a pane to inspect it, click to pin it");
     }
@@ -259,7 +252,7 @@ void GuiApp::draw_left_panel() {
       ImGui::ProgressBar(fraction, ImVec2(-1, 0), pass.c_str());
       if (ImGui::Button("Cancel")) export_.cancel();
     } else {
-      if (ImGui::Button("Export this day")) export_.start(export_options(export_dir_));
+      if (ImGui::Button("Export this day")) push(action::Export{export_dir_, std::nullopt});
       const auto [message, failed] = export_.result();
       if (!message.empty()) ImGui::TextColored(failed ? ImVec4(1, 0.4f, 0.4f, 1) : ImVec4(0.6f, 1, 0.6f, 1), "%s", message.c_str());
     }
@@ -282,34 +275,34 @@ void GuiApp::draw_bottom_panel() {
   ImGui::BeginChild("time", ImVec2(width - plot_width - sun_width - 32, child_height));
   draw_timeline(ImGui::GetContentRegionAvail().x);
   const Microseconds minute = std::chrono::minutes{1}, hour = std::chrono::hours{1};
-  if (ImGui::Button("-1 h")) timeline_->step(-hour);
+  if (ImGui::Button("-1 h")) push(action::Step{-hour});
   ImGui::SameLine();
-  if (ImGui::Button("-1 min")) timeline_->step(-minute);
+  if (ImGui::Button("-1 min")) push(action::Step{-minute});
   ImGui::SameLine();
-  if (ImGui::Button(timeline_->playing() ? "Pause" : "Play", ImVec2(60 * font_scale_, 0))) timeline_->set_playing(!timeline_->playing());
+  if (ImGui::Button(timeline_->playing() ? "Pause" : "Play", ImVec2(60 * font_scale_, 0))) push(action::Play{});  // toggles
   ImGui::SameLine();
-  if (ImGui::Button("+1 min")) timeline_->step(minute);
+  if (ImGui::Button("+1 min")) push(action::Step{minute});
   ImGui::SameLine();
-  if (ImGui::Button("+1 h")) timeline_->step(hour);
+  if (ImGui::Button("+1 h")) push(action::Step{hour});
   ImGui::SameLine();
   float speed = static_cast<float>(timeline_->speed_min_per_s());
   ImGui::SetNextItemWidth(180 * font_scale_);
-  if (ImGui::SliderFloat("min/s", &speed, 0.1f, 240.0f, "%.1f", ImGuiSliderFlags_Logarithmic)) timeline_->set_speed(speed);
+  if (ImGui::SliderFloat("min/s", &speed, 0.1f, 240.0f, "%.1f", ImGuiSliderFlags_Logarithmic)) push(action::Speed{speed});
 
   std::string date_text = format_date(timeline_->date());
   ImGui::SetNextItemWidth(110 * font_scale_);
   if (ImGui::InputText("date", &date_text, ImGuiInputTextFlags_EnterReturnsTrue)) {
-    guarded([&] { timeline_->set_date(parse_date(date_text)); });  // on an error the field shows the date again
+    guarded([&] { push(action::SetDate{parse_date(date_text)}); });  // on an error the field shows the date again
   }
   ImGui::SameLine();
-  if (ImGui::Button("-1 day")) guarded([&] { press(*timeline_, GuiKey::page_down, false); });
+  if (ImGui::Button("-1 day")) push(action::Key{GuiKey::page_down, false});
   ImGui::SameLine();
-  if (ImGui::Button("+1 day")) guarded([&] { press(*timeline_, GuiKey::page_up, false); });
+  if (ImGui::Button("+1 day")) push(action::Key{GuiKey::page_up, false});
   ImGui::SameLine();
   int doy = day_of_year(timeline_->date());
   ImGui::SetNextItemWidth(-80 * font_scale_);
   if (ImGui::SliderInt("day of year", &doy, 1, days_in_year(timeline_->date().year)))
-    guarded([&] { timeline_->set_date(date_of_day_of_year(timeline_->date().year, doy)); });
+    push(action::SetDayOfYear{doy});
   ImGui::EndChild();
   ImGui::SameLine();
   ImGui::BeginChild("plot", ImVec2(plot_width, child_height));
@@ -338,7 +331,10 @@ void GuiApp::draw_timeline(float width) {
   const double day_h = timeline_->day_hours();
   const auto x_of = [&](double hours) { return p0.x + static_cast<float>(hours / day_h) * width; };
   const auto hours_at = [&](float x) { return static_cast<double>((x - p0.x) / width) * day_h; };
-  if (ImGui::IsItemActive()) timeline_->scrub_to_hours(hours_at(io.MousePos.x));  // scrubbing pauses
+  if (ImGui::IsItemActive()) {  // scrubbing pauses: the script's scrub of one frame
+    const double at = hours_at(io.MousePos.x);
+    push(action::Scrub{at, at, 1});
+  }
   if (ImGui::IsItemHovered()) {
     const Instant t = timeline_->day().begin + Microseconds{std::llround(std::clamp(hours_at(io.MousePos.x), 0.0, day_h) * 3.6e9)};
     ImGui::SetTooltip("%s", format_local_clock(t, timeline_->zone(), false).c_str());

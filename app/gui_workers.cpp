@@ -47,7 +47,7 @@ ExportJob::~ExportJob() {
   if (thread_.joinable()) thread_.join();
 }
 
-void ExportJob::start(TimelapseOptions options) {
+void ExportJob::start(TimelapseSettings options) {
   if (running_) return;
   if (thread_.joinable()) thread_.join();
   cancel_ = false;
@@ -68,7 +68,7 @@ void ExportJob::start(TimelapseOptions options) {
     done_ = done, total_ = std::max<std::size_t>(total, 1);
   };
   thread_ = std::thread([this, options] {
-    std::string message = "exported to " + options.out;
+    std::string message = "exported to " + options.out.string();
     bool failed = false;
     try {
       run_timelapse(options);

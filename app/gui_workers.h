@@ -42,7 +42,7 @@ public:
   ~ExportJob();
   bool running() const { return running_; }
   /// Starts run_timelapse(options) unless one is running; its progress and cancel hooks are set here.
-  void start(TimelapseOptions options);
+  void start(TimelapseSettings options);
   void cancel() { cancel_ = true; }
   void wait();
   /// (pass, fraction in [0, 1]) of a running export.

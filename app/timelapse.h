@@ -1,43 +1,107 @@
 #pragma once
 // `vitrail timelapse`: a day of a scene's windows — per-pane series (panes.csv), charts, frames
 // (EXR/PNG/MP4) and a manifest — with resumable, shardable runs and their merge (docs/timelapse.md).
+//
+// The engine (library vitrail_timelapse) takes a typed TimelapseSettings: the CLI (app/cmd_timelapse.cpp)
+// parses its strings into one at the door, the GUI's "Export this day" builds one from its own state.
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "core/civil_time.h"
+#include "core/exposure.h"
+#include "core/false_color.h"
+#include "core/fidelity.h"
+#include "core/optics.h"
 #include "core/scene.h"
+#include "core/sky_light.h"
 
 namespace vitrail::app {
 
-struct TimelapseOptions {
-  std::string scene;                 ///< empty: the bundled default scene
-  std::optional<std::string> date;   ///< YYYY-MM-DD; default today in the scene's zone
-  std::optional<std::string> from;   ///< HH:MM | sunrise; default sunrise − 1 h (whole day in polar day/night)
-  std::optional<std::string> to;     ///< HH:MM | sunset; default sunset + 1 h
-  std::string step = "5min";
-  std::string out = "timelapse";
-  std::optional<std::string> fidelity;  ///< draft | balanced | reference; default the scene's
-  std::string frames = "exr,png,mp4";   ///< any of exr, png, mp4, or none
-  int width = 1280, height = 720;
-  std::string exposure = "auto-fixed";  ///< auto-fixed | adapt[:SECONDS] | EV100 (core/exposure.h)
-  bool false_color = false;             ///< PNG/MP4 frames in false colour (core/false_color.h)
-  std::optional<std::string> false_color_range;  ///< MIN,MAX cd/m2; implies false_color
-  std::optional<double> fps;            ///< MP4 frames per second of instants; default: the run lasts ~20 s
-  std::string optics = "full";
-  std::optional<std::string> shard;     ///< I/N
+/// The frame outputs of a run, a bit set of exr, png and mp4 (empty: `--frames none`).
+class FrameSet {
+public:
+  enum Kind : unsigned { exr = 1u, png = 2u, mp4 = 4u };
+  FrameSet() = default;
+  FrameSet(std::initializer_list<Kind> kinds) {
+    for (Kind k : kinds) set(k);
+  }
+  bool has(Kind k) const { return (bits_ & k) != 0; }
+  void set(Kind k, bool on = true) { bits_ = on ? bits_ | k : bits_ & ~static_cast<unsigned>(k); }
+  bool empty() const { return bits_ == 0; }
+  /// "exr,png,mp4" in that order, or "none" (the manifest's spelling; parse_frame_set reads it back).
+  std::string to_string() const;
+  friend bool operator==(FrameSet, FrameSet) = default;
+
+private:
+  unsigned bits_ = 0;
+};
+/// "exr,png" (any of exr, png, mp4, comma separated) or "none"; InputError "--frames 'TEXT': …".
+FrameSet parse_frame_set(const std::string& text);
+
+/// One shard of a batch array: every count-th instant, starting at index.
+struct Shard {
+  int index = 0, count = 1;
+  bool holds(std::size_t instant) const { return static_cast<int>(instant % static_cast<std::size_t>(count)) == index; }
+  std::string to_string() const { return std::to_string(index) + "/" + std::to_string(count); }
+};
+/// More shards than instants leaves shards empty; the cap keeps I and N well inside an int.
+inline constexpr long long kMaxShards = 1000000;
+/// "I/N" with 0 <= I < N <= kMaxShards; InputError "--shard 'TEXT': …".
+Shard parse_shard(const std::string& text);
+
+/// --from / --to: a local clock reading of the run's date, or that day's sunrise or sunset.
+struct DayClock {
+  enum class Kind { clock, sunrise, sunset };
+  Kind kind = Kind::clock;
+  Microseconds since_midnight{0};              ///< clock: the reading, from local midnight
+  std::optional<std::chrono::seconds> offset;  ///< clock: an offset the text gave ("12:00+02:00"); else the zone's
+  std::string text;                            ///< the user's text, for messages
+};
+/// "HH:MM[:SS]", "sunrise" or "sunset"; InputError "--OPTION 'TEXT': expected HH:MM, sunrise or sunset".
+DayClock parse_day_clock(const std::string& text, std::string_view option);
+
+/// A value parsed at the door together with the user's spelling, which the manifest records (so that
+/// --resume compares what the user wrote, as it always has) and messages quote.
+template <class T>
+struct Spelled {
+  T value;
+  std::string text;
+};
+
+struct TimelapseSettings {
+  std::filesystem::path scene;             ///< a scene file (resolve_scene: ids are resolved at the door)
+  std::optional<CivilDate> date;           ///< default today in the scene's zone
+  std::optional<DayClock> from;            ///< default sunrise − 1 h (whole day in polar day/night)
+  std::optional<DayClock> to;              ///< default sunset + 1 h
+  Spelled<Microseconds> step{std::chrono::minutes{5}, "5min"};
+  std::filesystem::path out = "timelapse";
+  std::optional<Fidelity> fidelity;        ///< default the scene's
+  FrameSet frames{FrameSet::exr, FrameSet::png, FrameSet::mp4};
+  int width = 1280, height = 720;          ///< checked by check_image_size at the door
+  ExposureSetting exposure;                ///< auto-fixed | adapt | a fixed EV100 (core/exposure.h)
+  bool false_color = false;                ///< PNG/MP4 frames in false colour (core/false_color.h)
+  std::optional<Spelled<FalseColorScale>> false_color_range;  ///< MIN,MAX cd/m2; implies false_color
+  std::optional<double> fps;               ///< MP4 instants a second, 1..120; default: the run lasts ~20 s
+  OpticsModel optics = OpticsModel::full;
+  SkyChoice sky;                           ///< --sky / --weather (core/sky_light.h)
+  std::optional<Shard> shard;
   bool resume = false;
-  int jobs = 0;                         ///< writer threads; 0 = hardware threads
-  std::vector<std::string> merge;       ///< shard directories to merge into `out`
-  std::optional<std::string> sky;       ///< --sky clear|overcast|cie:N|epw (core/sky_light.h)
-  std::optional<std::string> weather;   ///< --weather FILE.epw
+  /// Replace an existing --out: the run writes into a temporary sibling, and only a complete run
+  /// takes the old folder's place (run_timelapse's notes).
+  bool force = false;
+  unsigned jobs = 0;                       ///< writer threads, 0..256; 0 = hardware threads
+  std::vector<std::filesystem::path> merge;  ///< shard directories to merge into `out`
 
   // Set by the GUI's "Export this day" (not CLI options); each override is written into the
   // manifest's settings, so --resume refuses a run without it.
-  std::optional<SceneSite> site;        ///< instead of the scene's site
-  std::optional<Camera> camera;         ///< instead of the scene's camera
+  std::optional<SceneSite> site;           ///< instead of the scene's site
+  std::optional<Camera> camera;            ///< instead of the scene's camera
   /// Called on the running thread after each instant of a pass: ("series" | "frames", done, total).
   std::function<void(const char* pass, std::size_t done, std::size_t total)> progress;
   /// Checked between instants: when it turns true the run stops with an InputError("cancelled"),
@@ -45,8 +109,12 @@ struct TimelapseOptions {
   const std::atomic<bool>* cancel = nullptr;
 };
 
-/// Runs a time-lapse (or, with `merge`, merges shards). Throws InputError for bad options or a
-/// manifest mismatch on --resume/--merge.
-void run_timelapse(const TimelapseOptions& options);
+/// Runs a time-lapse (or, with `merge`, merges shards). Throws InputError for bad settings, an occupied
+/// --out (without resume or force), or a manifest mismatch on --resume/--merge.
+///
+/// With `force` and an --out that exists, the run (or merge) writes into a sibling "OUT.tmp-PID"; only
+/// when it is complete is OUT renamed to "OUT.old-PID", the new folder renamed to OUT, and the old one
+/// removed. A failed or killed run leaves OUT as it was (a failed one removes its sibling).
+void run_timelapse(const TimelapseSettings& settings);
 
 }  // namespace vitrail::app

@@ -31,3 +31,10 @@ else()
   add_test(NAME gui.window COMMAND test_gui_window)
   set_tests_properties(gui.window PROPERTIES TIMEOUT 900 ENVIRONMENT "${gui_env}")
 endif()
+
+# test_timelapse: the time-lapse engine (app/timelapse.h) directly — the door's parsers, --resume, the
+# merge and --force — series only, no GPU needed.
+add_executable(test_timelapse test_timelapse.cpp)
+target_link_libraries(test_timelapse PRIVATE vitrail_timelapse GTest::gtest_main vitrail_options)
+target_compile_definitions(test_timelapse PRIVATE VITRAIL_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")
+gtest_discover_tests(test_timelapse DISCOVERY_TIMEOUT 60)

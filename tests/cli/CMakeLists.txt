@@ -37,6 +37,12 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/interior.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/svg.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sky.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/reliability.cmake)
+# `timelapse --force`: refusal without it, replacement with it, the old folder intact after a killed or
+# failed forced run.
+add_test(NAME cli_timelapse_force COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:vitrail>
+         -DSCENE=${PROJECT_SOURCE_DIR}/tests/scenes/facings.toml -DWORK=${CMAKE_CURRENT_BINARY_DIR}/force -P
+         ${CMAKE_CURRENT_SOURCE_DIR}/force.cmake)
+set_tests_properties(cli_timelapse_force PROPERTIES TIMEOUT 300)
 
 # The quick start's install and the README's "Using it" examples, run as written with the installed vitrail.
 add_test(NAME readme_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_examples.sh ${CMAKE_BINARY_DIR}
