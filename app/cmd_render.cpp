@@ -30,7 +30,7 @@ struct RenderOptions {
   SceneChoice scene;
   std::optional<std::string> time;
   std::string out = "frame.exr";
-  int width = 640, height = 480;
+  int width = 960, height = 540;  // 16:9, as the time-lapse and the GUI (the default views are framed for it)
   std::string optics = "full";
   std::optional<std::string> samples;
   std::string exposure = "auto";

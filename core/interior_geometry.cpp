@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include <glm/geometric.hpp>
@@ -178,6 +179,50 @@ void interior_area(const Interior& interior, double& area_m2, std::array<double,
     for (double& r : mean_reflectance) r /= area_m2;
 }
 
+std::vector<glm::dvec3> smooth_corner_normals(const Mesh& m, double crease_deg) {
+  const std::size_t nt = m.triangle_count();
+  std::vector<glm::dvec3> face(nt);           // unit normals
+  std::vector<std::array<double, 3>> angle(nt);  // the corner angles
+  for (std::size_t t = 0; t < nt; ++t) {
+    const glm::dvec3 p[3] = {m.vertices[m.triangles[3 * t]], m.vertices[m.triangles[3 * t + 1]],
+                             m.vertices[m.triangles[3 * t + 2]]};
+    face[t] = glm::normalize(glm::cross(p[1] - p[0], p[2] - p[0]));
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec3 e1 = glm::normalize(p[(k + 1) % 3] - p[k]), e2 = glm::normalize(p[(k + 2) % 3] - p[k]);
+      angle[t][static_cast<std::size_t>(k)] = std::acos(std::clamp(glm::dot(e1, e2), -1.0, 1.0));
+    }
+  }
+  // Weld by position (the generator may repeat a vertex per face), then list each welded vertex's triangles.
+  std::map<std::array<float, 3>, std::uint32_t> weld;
+  std::vector<std::uint32_t> welded(m.vertices.size());
+  for (std::size_t i = 0; i < m.vertices.size(); ++i) {
+    const glm::vec3 v = m.vertices[i];
+    welded[i] = weld.emplace(std::array<float, 3>{v.x, v.y, v.z}, static_cast<std::uint32_t>(weld.size())).first->second;
+  }
+  std::vector<std::vector<std::uint32_t>> around(weld.size());
+  for (std::size_t t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) {
+      auto& list = around[welded[m.triangles[3 * t + k]]];
+      if (list.empty() || list.back() != t) list.push_back(static_cast<std::uint32_t>(t));
+    }
+  const double cos_crease = std::cos(crease_deg * std::numbers::pi / 180);
+  std::vector<glm::dvec3> out(3 * nt);
+  for (std::size_t t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t w = welded[m.triangles[3 * t + k]];
+      glm::dvec3 sum{0};
+      bool other = false;
+      for (std::uint32_t u : around[w]) {
+        if (u != t && (m.triangle_object[u] != m.triangle_object[t] || glm::dot(face[u], face[t]) < cos_crease)) continue;
+        for (std::size_t j = 0; j < 3; ++j)  // u's corner at this position, weighted by its angle
+          if (welded[m.triangles[3 * u + j]] == w) sum += angle[u][j] * face[u];
+        other = other || u != t;
+      }
+      out[3 * t + k] = other ? glm::normalize(sum) : face[t];
+    }
+  return out;
+}
+
 InteriorGeometry build_interior_geometry(const Scene& scene, std::span<const InteriorWindow> windows, double max_edge_m) {
   VITRAIL_CHECK(scene.interior.has_value());
   VITRAIL_CHECK(max_edge_m > 0);
@@ -192,10 +237,20 @@ InteriorGeometry build_interior_geometry(const Scene& scene, std::span<const Int
     g.lo = glm::min(g.lo, glm::dvec3(v));
     g.hi = glm::max(g.hi, glm::dvec3(v));
   }
+  const std::vector<glm::dvec3> corner = smooth_corner_normals(m);
   for (std::size_t t = 0; t < m.triangle_count(); ++t) {
     const glm::dvec3 a = m.vertices[m.triangles[3 * t]], b = m.vertices[m.triangles[3 * t + 1]],
                      c = m.vertices[m.triangles[3 * t + 2]];
-    const glm::dvec3 normal = glm::normalize(glm::cross(b - a, c - a));
+    const glm::dvec3 face = glm::cross(b - a, c - a);
+    const double face2 = glm::dot(face, face);
+    const glm::dvec3 face_n = glm::normalize(face);
+    // The smooth normal at q: the corner normals by q's barycentric coordinates (q lies in the plane).
+    const auto normal_at = [&](glm::dvec3 q) {
+      const double wa = glm::dot(glm::cross(b - q, c - q), face) / face2, wb = glm::dot(glm::cross(c - q, a - q), face) / face2;
+      const glm::dvec3 n = wa * corner[3 * t] + wb * corner[3 * t + 1] + (1 - wa - wb) * corner[3 * t + 2];
+      const double len = glm::length(n);
+      return len > 1e-6 && glm::dot(n, face_n) > 0.2 * len ? n / len : face_n;
+    };
     // Each edge is cut into segments by its own length alone, so the two triangles sharing it cut it
     // alike; the points are computed from the edge's endpoints in a fixed order (the same bits on
     // both sides), so the tessellation is watertight.
@@ -222,6 +277,7 @@ InteriorGeometry build_interior_geometry(const Scene& scene, std::span<const Int
         else q = a + (b - a) * (static_cast<double>(i) / level) + (c - a) * (static_cast<double>(j) / level);
         grid.push_back(q);
         InteriorVertex v{};
+        const glm::dvec3 normal = normal_at(q);
         for (int k = 0; k < 3; ++k) {
           v.position[k] = static_cast<float>(q[k]);
           v.normal[k] = static_cast<float>(normal[k]);

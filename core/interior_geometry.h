@@ -87,9 +87,21 @@ struct InteriorGeometry {
   std::array<double, 3> mean_reflectance{0, 0, 0};  ///< area-weighted, per X, Y, Z channel
   glm::dvec3 lo{0}, hi{0};                       ///< bounds of the interior mesh
 };
+/// Triangles whose planes meet at less than this angle are shaded as one smooth surface (a vault's
+/// facets, the sides of a many-sided pier); sharper edges (a pier's square corner, wall to floor) stay
+/// creases.
+inline constexpr double kSmoothCreaseDeg = 35.0;
+/// Per triangle corner (3 per triangle, in the mesh's order): the angle-weighted mean of the face
+/// normals around that corner's position (vertices welded by position) over the triangles of the same
+/// OBJ object whose normal is within `crease_deg` of this triangle's. A flat or creased corner gets
+/// its own face normal (to rounding).
+std::vector<glm::dvec3> smooth_corner_normals(const Mesh& mesh, double crease_deg = kSmoothCreaseDeg);
+
 /// Splits every triangle of the interior mesh into sub-triangles with edges of at most about
 /// `max_edge_m` (each edge cut by its own length, so neighbours share their edge points: no cracks)
-/// and computes the sky factors of every vertex (in parallel). The scene must have an interior.
+/// and computes the sky factors of every vertex (in parallel). The scene must have an interior. The
+/// vertex normals interpolate smooth_corner_normals() barycentrically (smooth shading of curved
+/// stone); the sky factors use them.
 InteriorGeometry build_interior_geometry(const Scene& scene, std::span<const InteriorWindow> windows, double max_edge_m);
 
 /// Area and area-weighted reflectance of the interior (what the interreflection estimate needs),

@@ -5,7 +5,7 @@
 # Run from the repository root after `cmake --build --preset release`; review the difference, then commit.
 set -euo pipefail
 vitrail=${1:-build/release/app/vitrail}
-"$vitrail" render --no-interior data/scenes/chartres.toml --time 2026-06-21T10:00:00 --width 320 --height 240 \
+"$vitrail" render --no-interior data/scenes/chartres.toml --view west --time 2026-06-21T10:00:00 --width 320 --height 240 \
   --out tests/golden/chartres-2026-06-21T10.exr
 "$vitrail" render --no-interior data/scenes/sainte-chapelle.toml --time 2026-12-21T12:00:00 --width 320 --height 240 \
   --optics paper --samples rgb --out tests/golden/sainte-chapelle-2026-12-21T12-paper-rgb.exr
