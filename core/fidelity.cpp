@@ -17,6 +17,7 @@ Fidelity Fidelity::preset_named(std::string_view name) {
     f.sun_samples = 1;
     f.sky_samples = 16;
     f.texture = false;
+    f.paint = false;
   } else if (name == "balanced") {
     // the defaults
   } else if (name == "reference") {
@@ -49,7 +50,7 @@ std::string Fidelity::to_string() const {
          " spectral=" + (spectral_samples == 0 ? std::string("rgb") : std::to_string(spectral_samples)) +
          " shadow=" + std::to_string(shadow_samples) + " sun=" + std::to_string(sun_samples) +
          " sky=" + (sky == SkyModel::off ? std::string("off") : "cie(" + std::to_string(sky_type) + ")") +
-         " sky_samples=" + std::to_string(sky_samples) + " texture=" + (texture ? "on" : "off");
+         " sky_samples=" + std::to_string(sky_samples) + " texture=" + (texture ? "on" : "off") + " paint=" + (paint ? "on" : "off");
 }
 
 }  // namespace vitrail

@@ -21,12 +21,13 @@ struct Fidelity {
   int sky_samples = 64;       ///< cosine-weighted directions per pane of kSampleReferenceArea or more
   bool texture = true;        ///< the glasses' own texture (GlassTexture: seeds, streaks, hammered surface,
                               ///< thickness variation); off in draft
+  bool paint = true;          ///< the windows' painted detail (grisaille, silver stain; core/paint.h); off in draft
 
   /// "balanced" etc.; throws InputError for an unknown preset.
   static Fidelity preset_named(std::string_view name);
   /// Throws InputError naming the knob when one is out of range.
   void validate() const;
-  /// One line, e.g. "preset=balanced solar=spa spectral=16 shadow=16 sun=4 sky=cie(12) sky_samples=64 texture=on".
+  /// One line, e.g. "preset=balanced solar=spa spectral=16 shadow=16 sun=4 sky=cie(12) sky_samples=64 texture=on paint=on".
   std::string to_string() const;
 };
 

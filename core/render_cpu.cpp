@@ -140,7 +140,8 @@ RenderedFrame render_cpu(const Scene& scene, const CameraModel& camera, const Fr
         const PaneShading& s = lighting.panes[static_cast<std::size_t>(hit.pane)];
         const Window& w = scene.windows[static_cast<std::size_t>(hit.window)];
         const UvFootprint fp = uv_footprint(camera, steps, w.frame, hit.point);
-        const PaneDetail detail = pane_detail(s, hit.pane, hit.uv, fp, features);
+        PaneDetail detail = pane_detail(s, hit.pane, hit.uv, fp, features);
+        window_paint(w, hit.uv, fp, features, detail);
         xyz = shade_pixel(s, lighting.lprime, -dir, detail, features);
         const double r = features.cames ? std::max(0.0, w.came_width_mm / 2000.0) : 0.0;
         if (r > 0) {

@@ -1,11 +1,13 @@
 #include "core/scene.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <numbers>
 #include <set>
 
 #include <GeographicLib/Math.hpp>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "core/civil_time.h"
@@ -307,7 +309,7 @@ struct Reader {
   void window(const toml::table& t, Scene& scene) const {
     Window w;
     const std::string layout = string(file, t, "layout").value_or("");
-    std::vector<std::string> keys = {"name", "center", "facing_azimuth", "tilt", "came_width", "layout", "glasses", "glass", "pane"};
+    std::vector<std::string> keys = {"name", "center", "facing_azimuth", "tilt", "came_width", "layout", "glasses", "glass", "pane", "paint"};
     const std::vector<std::string> layouts = {"lancet", "rose", "grid"};
     if (layout == "lancet") keys.insert(keys.end(), {"width", "height", "arch", "rows", "columns"});
     else if (layout == "rose") keys.insert(keys.end(), {"radius", "petals", "rings", "center_radius"});
@@ -423,6 +425,7 @@ struct Reader {
         glasses.push_back(palette[i % palette.size()]);
       }
     }
+    if (t.contains("paint")) paint(t, w, outlines);
     std::set<std::string> ids;
     const int window_index = static_cast<int>(scene.windows.size());
     for (std::size_t i = 0; i < outlines.size(); ++i) {
@@ -474,6 +477,8 @@ struct Reader {
       w.came_width_mm = *d.came_width_mm;
     }
     WindowDesign info{path, d.colours, d.shapes, d.covered, d.slivers, d.holes_split, 0, 0};
+    info.width_m = d.width_m;
+    info.height_m = d.height_m;
     bool first = true;
     for (DesignPane& p : d.panes) {
       if (p.came_width_mm) {
@@ -485,6 +490,29 @@ struct Reader {
       glasses.push_back(std::move(p.glass));
     }
     w.design = std::move(info);
+  }
+
+  // `paint = "file.png"` (core/paint.h): stretched over an svg window's placed viewBox, else over the
+  // bounding box of the window's panes.
+  void paint(const toml::table& t, Window& w, const std::vector<std::pair<std::string, Polygon>>& outlines) const {
+    const std::string text = required_string(file, t, "paint", "[[window]] '" + w.name + "'");
+    const std::string where = location(file, at(t, "paint")) + ": paint = \"" + clip_for_message(text) + "\":";
+    std::string ext = std::filesystem::path(text).extension().string();
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (ext != ".png") throw InputError(where + " a paint layer must be a PNG image (greyscale or RGBA; docs/model.md \"Painted detail\")");
+    glm::dvec2 lo{1e300}, hi{-1e300};
+    if (w.design && w.design->width_m > 0 && w.design->height_m > 0) {
+      lo = {-w.design->width_m / 2, -w.design->height_m / 2};
+      hi = -lo;
+    } else {
+      for (const auto& [id, poly] : outlines)
+        for (const glm::dvec2& q : poly) {
+          lo = glm::min(lo, q);
+          hi = glm::max(hi, q);
+        }
+    }
+    if (!(hi.x > lo.x && hi.y > lo.y)) throw InputError(where + " the window has no extent to paint");
+    w.paint = std::make_shared<const PaintSource>(dir / text, lo, hi, where);
   }
 
   void check_polygon(const toml::source_region& where, const std::string& id, const Polygon& p) const {
@@ -505,7 +533,7 @@ struct Reader {
 
   Fidelity fidelity(const toml::table& t) const {
     static const std::vector<std::string> keys = {"preset", "solar", "spectral", "shadow_samples", "sun_samples",
-                                                  "sky", "sky_type", "sky_samples", "texture"};
+                                                  "sky", "sky_type", "sky_samples", "texture", "paint"};
     check_keys(file, t, keys, "[fidelity]");
     Fidelity f = located(t, "preset", [&] { return Fidelity::preset_named(string(file, t, "preset").value_or("balanced")); });
     if (const auto s = string(file, t, "solar")) f.solar = located(t, "solar", [&] { return parse_solar_algorithm(*s); });
@@ -526,6 +554,10 @@ struct Reader {
     count("sun_samples", f.sun_samples);
     count("sky_type", f.sky_type);
     count("sky_samples", f.sky_samples);
+    if (const toml::node* x = t.get("paint")) {  // the windows' painted detail (core/paint.h), on except in draft
+      if (!x->is_boolean()) fail(x->source(), "'paint' must be true or false");
+      f.paint = x->as_boolean()->get();
+    }
     if (const toml::node* x = t.get("texture")) {  // the glasses' texture (GlassTexture), on except in draft
       if (!x->is_boolean()) fail(x->source(), "'texture' must be true or false");
       f.texture = x->as_boolean()->get();

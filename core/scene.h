@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "core/daylight.h"
 #include "core/fidelity.h"
 #include "core/mesh.h"
+#include "core/paint.h"
 #include "core/polygon.h"
 #include "core/solar.h"
 #include "core/svg_design.h"
@@ -42,6 +44,8 @@ struct WindowDesign {
   int shapes = 0, covered = 0, slivers = 0, holes_split = 0;
   /// Range of the per-shape came widths from the strokes (the renderer draws the window's one width).
   double came_min_mm = 0, came_max_mm = 0;
+  /// The placed viewBox, metres (a paint layer covers it).
+  double width_m = 0, height_m = 0;
 };
 
 struct Window {
@@ -54,6 +58,8 @@ struct Window {
   WindowFrame frame;
   std::vector<int> panes;  ///< indices into Scene::panes
   std::optional<WindowDesign> design;  ///< svg windows only
+  /// The painted detail (`paint = "file.png"`, core/paint.h), shared by copies of the scene; none: unpainted.
+  std::shared_ptr<const PaintSource> paint;
 };
 
 struct Camera {

@@ -21,9 +21,11 @@ editor. Neighbouring pieces always differ in glass (tests/core/test_svg_design.c
 colour rules are noted where the pieces are drawn. What each window is based on is in README.md.
 """
 import argparse
+import array
 import math
 import os
 import random
+import struct
 import sys
 import zlib
 
@@ -63,10 +65,10 @@ STYLES = {
     # St. Vitus: Gothic revival of the 1860s-1930s (the nave was finished 1873-1929): figure medallions
     # with yellow and green rings on a blue and purple mosaic, red and amber borders.
     "st-vitus": dict(glasses=(B, R, AM, Y, G, GA, P, W), stripes=(R, AM), fillet=W, net=B, tiles=P, rings=(Y, G),
-                     grounds=(R, B), mound=GA, halo=Y, head=W, shapes=("circle", "quatrefoil")),
+                     grounds=(R, B), mound=GA, halo=Y, head=W, shapes=("circle", "quatrefoil"), stain=True),
     # Mucha's window (1931): the yellows and greens it is famous for.
     "mucha": dict(glasses=(B, R, AM, Y, G, GA, P, W), stripes=(G, B), fillet=W, net=GA, tiles=Y, rings=(B, R),
-                  grounds=(AM, G), mound=GA, halo=W, head=Y, shapes=("circle", "circle", "quatrefoil")),
+                  grounds=(AM, G), mound=GA, halo=W, head=Y, shapes=("circle", "circle", "quatrefoil"), stain=True),
 }
 
 # The windows: (scene, name, layout, parameters, style). Outline parameters are the ones the scenes had
@@ -102,6 +104,210 @@ WINDOWS = [
 
 def file_name(scene, name):
     return "%s-%s.svg" % (scene, name)
+
+
+def paint_file_name(scene, name):
+    return "%s-%s-paint.png" % (scene, name)
+
+
+# ---------------------------------------------------------------------------------------------
+# Paint layers (core/paint.h, docs/model.md "Painted detail"): a PNG over the design's viewBox, seen
+# from inside as the SVG is (column 0 at u = +W/2, row 0 at v = +H/2), drawn as the paint looks on a
+# light table: grey 1 - c (c the grisaille coverage: 1 a trace line, 0.1-0.4 a matt wash) and the
+# silver stain s as yellowness (blue channel (1 - c)(1 - s)).
+
+PAINT_TEXELS = 1.0e6          # at most about this many texels a layer
+PAINT_TEXEL_MIN = 0.004       # metres: no finer than 4 mm
+MATTE_BASE = 0.03             # a thin wash over all the glass (density 0.09)
+MATTE_LEAD = 0.22             # matting at the lead line, fading over MATTE_WIDTH (back-painting against the lead)
+MATTE_WIDTH = 0.035
+
+
+class Paint:
+    def __init__(self, width, height):
+        self.W, self.H = width, height
+        self.texel = max(PAINT_TEXEL_MIN, math.sqrt(width * height / PAINT_TEXELS))
+        self.nx = max(1, int(math.ceil(width / self.texel)))
+        self.ny = max(1, int(math.ceil(height / self.texel)))
+        self.c = array.array("f", [MATTE_BASE]) * (self.nx * self.ny)
+        self.s = array.array("f", [0.0]) * (self.nx * self.ny)
+
+    def _px(self, u, v):
+        return ((self.W / 2 - u) / self.W * self.nx - 0.5, (self.H / 2 - v) / self.H * self.ny - 0.5)
+
+    def _centre(self, i, j):
+        return (self.W / 2 - (i + 0.5) * self.W / self.nx, self.H / 2 - (j + 0.5) * self.H / self.ny)
+
+    def _box(self, u0, v0, u1, v1):
+        x0, y1 = self._px(u1, v0)
+        x1, y0 = self._px(u0, v1)
+        return (max(0, int(math.floor(x0))), min(self.nx - 1, int(math.ceil(x1))),
+                max(0, int(math.floor(y0))), min(self.ny - 1, int(math.ceil(y1))))
+
+    def _segment(self, a, b, reach, value_at, layer):
+        """Sets layer[k] = max(layer[k], value_at(d)) for the texels within `reach` of segment a-b."""
+        i0, i1, j0, j1 = self._box(min(a[0], b[0]) - reach, min(a[1], b[1]) - reach,
+                                   max(a[0], b[0]) + reach, max(a[1], b[1]) + reach)
+        ax, ay = a
+        dx, dy = b[0] - ax, b[1] - ay
+        L2 = dx * dx + dy * dy
+        su, sv = self.W / self.nx, self.H / self.ny
+        for j in range(j0, j1 + 1):
+            v = self.H / 2 - (j + 0.5) * sv
+            row = j * self.nx
+            for i in range(i0, i1 + 1):
+                u = self.W / 2 - (i + 0.5) * su
+                if L2 > 0:
+                    t = ((u - ax) * dx + (v - ay) * dy) / L2
+                    t = 0.0 if t < 0 else 1.0 if t > 1 else t
+                else:
+                    t = 0.0
+                ex, ey = u - ax - t * dx, v - ay - t * dy
+                d = math.sqrt(ex * ex + ey * ey)
+                if d < reach:
+                    val = value_at(d)
+                    if val > layer[row + i]:
+                        layer[row + i] = val
+
+    def trace(self, pts, width, value=1.0, closed=False):
+        """A trace line of `width` metres through pts, anti-aliased over one texel."""
+        half, tx = width / 2, self.texel
+        f = lambda d: value * min(1.0, max(0.0, (half - d) / tx + 0.5))
+        n = len(pts)
+        for k in range(n if closed else n - 1):
+            self._segment(pts[k], pts[(k + 1) % n], half + tx, f, self.c)
+
+    def matte_line(self, pts, width, value, closed=False):
+        """A soft matt wash: `value` on the line, falling to 0 at `width` from it."""
+        f = lambda d: value * (1 - d / width) ** 2
+        n = len(pts)
+        for k in range(n if closed else n - 1):
+            self._segment(pts[k], pts[(k + 1) % n], width, f, self.c)
+
+    def stain_disk(self, cu, cv, r, value, above=None):
+        """Silver stain over a disk (only above v = `above` when given), edge softened over one texel."""
+        i0, i1, j0, j1 = self._box(cu - r, cv - r, cu + r, cv + r)
+        for j in range(j0, j1 + 1):
+            for i in range(i0, i1 + 1):
+                u, v = self._centre(i, j)
+                if above is not None and v < above:
+                    continue
+                d = math.hypot(u - cu, v - cv)
+                val = value * min(1.0, max(0.0, (r - d) / self.texel + 0.5))
+                k = j * self.nx + i
+                if val > self.s[k]:
+                    self.s[k] = val
+
+    def png(self):
+        """8-bit grey, or RGB where some texel is stained."""
+        rgb = any(v > 0 for v in self.s)
+        raw = bytearray()
+        for j in range(self.ny):
+            raw.append(0)
+            for i in range(self.nx):
+                k = j * self.nx + i
+                t = 1.0 - min(1.0, max(0.0, self.c[k]))
+                g = int(round(255 * t))
+                if rgb:
+                    st = min(1.0, max(0.0, self.s[k]))
+                    raw += bytes((g, g, int(round(255 * t * (1 - st)))))
+                else:
+                    raw.append(g)
+
+        def chunk(tag, data):
+            return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", zlib.crc32(tag + data) & 0xffffffff)
+        return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", self.nx, self.ny, 8, 2 if rgb else 0, 0, 0, 0)) +
+                chunk(b"IDAT", zlib.compress(bytes(raw), 9)) + chunk(b"IEND", b""))
+
+
+def arc_pts(cu, cv, r, a0, a1, n=10):
+    return [(cu + r * math.cos(a0 + (a1 - a0) * k / n), cv + r * math.sin(a0 + (a1 - a0) * k / n)) for k in range(n + 1)]
+
+
+def quad_pts(p0, p1, p2, n=10):
+    return [((1 - t) ** 2 * p0[0] + 2 * (1 - t) * t * p1[0] + t * t * p2[0],
+             (1 - t) ** 2 * p0[1] + 2 * (1 - t) * t * p1[1] + t * t * p2[1]) for t in (k / n for k in range(n + 1))]
+
+
+def paint_face(paint, hu, hv, rh, stain_hair):
+    """Head-and-halo trace lines in the 12th-13th c. manner: brows, almond eyes with pupils, the nose
+    line, mouth, chin, hair locks; silver stain on the hair (St. Vitus only)."""
+    w = max(0.004, 0.07 * rh)
+    for sx in (-1, 1):
+        ex, ey = hu + sx * 0.36 * rh, hv + 0.12 * rh
+        paint.trace(arc_pts(ex, ey + 0.02 * rh, 0.22 * rh, math.radians(30), math.radians(150)), w)          # brow
+        paint.trace(quad_pts((ex - 0.16 * rh, ey), (ex, ey + 0.09 * rh), (ex + 0.16 * rh, ey)), 0.8 * w)   # upper lid
+        paint.trace(quad_pts((ex - 0.16 * rh, ey), (ex, ey - 0.07 * rh), (ex + 0.16 * rh, ey)), 0.6 * w)   # lower lid
+        paint.trace([(ex, ey - 0.01 * rh), (ex, ey + 0.03 * rh)], 1.6 * w)                                  # pupil
+        paint.matte_line([(ex - 0.1 * rh, ey - 0.1 * rh), (ex + 0.1 * rh, ey - 0.1 * rh)], 0.12 * rh, 0.3)  # shadow under the eye
+    paint.trace(quad_pts((hu + 0.05 * rh, hv + 0.12 * rh), (hu - 0.02 * rh, hv - 0.1 * rh), (hu + 0.1 * rh, hv - 0.28 * rh)), w)
+    paint.trace(quad_pts((hu - 0.2 * rh, hv - 0.48 * rh), (hu, hv - 0.53 * rh), (hu + 0.2 * rh, hv - 0.48 * rh)), w)  # mouth
+    paint.trace(arc_pts(hu, hv - 0.25 * rh, 0.55 * rh, math.radians(235), math.radians(305)), 0.7 * w)     # chin
+    paint.matte_line(arc_pts(hu, hv, 0.9 * rh, math.radians(200), math.radians(340)), 0.25 * rh, 0.25)    # modelling of the jaw
+    for k in range(5):                                                                                      # locks of hair
+        a = math.radians(25 + 130 * k / 4)
+        paint.trace(arc_pts(hu + 0.25 * rh * math.cos(a), hv + 0.25 * rh * math.sin(a), 0.6 * rh, a - 0.5, a + 0.35, 6), 0.8 * w)
+    if stain_hair:
+        paint.stain_disk(hu, hv, 0.98 * rh, 0.85, above=hv + 0.3 * rh)
+
+
+def paint_halo(paint, hu, hv, r_inner, r_outer, stain):
+    """The halo: a trace ring inside its lead, a ring of pearls; silver stain on white glass."""
+    w = max(0.004, 0.05 * r_outer)
+    paint.trace(circle_pts(hu, hv, 0.9 * r_outer + 0.1 * r_inner, 40), w, closed=True)
+    for k in range(16):
+        a = 2 * math.pi * k / 16
+        rr = 0.5 * (r_inner + r_outer)
+        x, y = hu + rr * math.cos(a), hv + rr * math.sin(a)
+        if y > hv - 0.2 * r_outer:   # the pearls show above the shoulders
+            paint.trace([(x, y), (x + 1e-4, y)], 1.5 * w)
+    if stain:
+        paint.stain_disk(hu, hv, r_outer, 0.9)
+
+
+def paint_robe(paint, rng, robe):
+    """Drapery: fold lines from the shoulders fanning to the hem, each with a matt shadow beside it."""
+    (bl, br, tr, tl) = robe
+    n = rng.choice((3, 4, 5))
+    w = max(0.004, 0.012 * math.hypot(tr[0] - tl[0], tr[1] - tl[1]) / 0.2)
+    for k in range(n):
+        t = (k + 0.5) / n
+        top = (tl[0] + (tr[0] - tl[0]) * (0.2 + 0.6 * t), tl[1] + (tr[1] - tl[1]) * t - 0.03)
+        bot = (bl[0] + (br[0] - bl[0]) * t + rng.uniform(-0.02, 0.02), bl[1] + 0.02)
+        mid = ((top[0] + bot[0]) / 2 + rng.uniform(-0.04, 0.04), (top[1] + bot[1]) / 2)
+        pts = quad_pts(top, mid, bot, 12)
+        paint.trace(pts, w)
+        paint.matte_line([(x + 0.012, y) for x, y in pts], 0.03, 0.35)
+    # the hem
+    paint.trace(quad_pts((bl[0] + 0.01, bl[1] + 0.04), ((bl[0] + br[0]) / 2, bl[1] + 0.015), (br[0] - 0.01, br[1] + 0.04)), 0.8 * w)
+
+
+def paint_foliage(paint, light, border):
+    """Border foliage: a stem along the border's middle with leaves on alternate sides, back-matted."""
+    stem = inset(light, border / 2)
+    if len(stem) < 3:
+        return
+    paint.matte_line(stem, border * 0.45, 0.18, closed=True)
+    paint.trace(stem, max(0.004, 0.05 * border), closed=True)
+    n = len(stem)
+    side = 1
+    step = max(0.1, 1.2 * border)
+    for k in range(n):
+        p, q = stem[k], stem[(k + 1) % n]
+        L = math.hypot(q[0] - p[0], q[1] - p[1])
+        if L < 1e-9:
+            continue
+        tu, tv = (q[0] - p[0]) / L, (q[1] - p[1]) / L
+        nu, nv = -tv, tu
+        m = int(L // step)
+        for j in range(m):
+            t = (j + 0.5) * step
+            x, y = p[0] + tu * t, p[1] + tv * t
+            tip = (x + (0.3 * tu + side * 0.35 * nu) * border, y + (0.3 * tv + side * 0.35 * nv) * border)
+            ctl = (x + (0.05 * tu + side * 0.3 * nu) * border, y + (0.05 * tv + side * 0.3 * nv) * border)
+            ctl2 = (x + (0.35 * tu + side * 0.1 * nu) * border, y + (0.35 * tv + side * 0.1 * nv) * border)
+            paint.trace(quad_pts((x, y), ctl, tip, 6) + quad_pts(tip, ctl2, (x, y), 6)[1:], max(0.004, 0.04 * border))
+            side = -side
 
 
 # ---------------------------------------------------------------------------------------------
@@ -191,6 +397,8 @@ class Svg:
         self.title, self.w, self.h, self.frame = title, width, height, frame
         self.items = []
         self.count = 0
+        self.outlines = []   # (u, v) polygons of the pieces, for the matting toward the leads
+        self.paint_ops = []  # callables drawing on a Paint, in order
 
     def _attrs(self, glass, pid):
         self.count += 1
@@ -201,9 +409,11 @@ class Svg:
             return
         self.items.append('<polygon %s points="%s"/>' % (self._attrs(glass, pid), " ".join(
             "%s,%s" % (mm(-u), mm(-v)) for u, v in pts)))
+        self.outlines.append(list(pts))
 
     def circle(self, pid, glass, cu, cv, r):
         self.items.append('<circle %s cx="%s" cy="%s" r="%s"/>' % (self._attrs(glass, pid), mm(-cu), mm(-cv), mm(r)))
+        self.outlines.append(circle_pts(cu, cv, r, 32))
 
     def path(self, pid, glass, d):
         self.items.append('<path %s d="%s"/>' % (self._attrs(glass, pid), d))
@@ -221,6 +431,15 @@ class Svg:
                 '  <g stroke="#1b1b1b" stroke-width="8" stroke-linejoin="round">\n'
                 % (mm(W / 1000), mm(H / 1000), mm(-W / 2000), mm(-H / 2000), mm(W / 1000), mm(H / 1000), frame, self.title))
         return head + "".join("    %s\n" % i for i in self.items) + "  </g>\n</svg>\n"
+
+    def paint(self):
+        """The paint layer: matting toward every lead line, then the trace and stain in drawing order."""
+        p = Paint(self.w, self.h)
+        for poly in self.outlines:
+            p.matte_line(poly, MATTE_WIDTH, MATTE_LEAD, closed=True)
+        for op in self.paint_ops:
+            op(p)
+        return p
 
 
 def mm(metres):
@@ -327,6 +546,13 @@ def figure(svg, rng, pid, cu, cv, r, ground, st):
     hu, hv = cu + lean, ys + 0.95 * hr
     svg.circle(pid + "-halo", st["halo"], hu, hv, hr * 1.45)
     svg.circle(pid + "-head", st["head"], hu, hv, hr * 0.8)
+    # Paint (its own random stream: the design's pieces do not change with it). Silver stain only in
+    # the styles that postdate c. 1300 (st["stain"]): on white heads (the hair) and white halos.
+    prng = random.Random(zlib.crc32(pid.encode()))
+    stain = st.get("stain", False)
+    svg.paint_ops.append(lambda p: paint_robe(p, prng, robe))
+    svg.paint_ops.append(lambda p: paint_halo(p, hu, hv, hr * 0.8, hr * 1.45, stain and st["halo"] == W))
+    svg.paint_ops.append(lambda p: paint_face(p, hu, hv, hr * 0.8, stain and st["head"] == W))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -363,6 +589,7 @@ def lancet(key, name, p, style):
             if len(stripe) >= 3:
                 svg.polygon("L%d-border%02d" % (c + 1, k + 1), st["stripes"][(k + c) % 2], stripe)
         inner = inset(light, border)
+        svg.paint_ops.append(lambda p, light=light, border=border: paint_foliage(p, light, border))
         svg.polygon("L%d-fillet" % (c + 1), st["fillet"], inner)
         field = inset(inner, fillet)
         # Ground: a mosaic of diamonds clipped to the field, the two ground glasses alternating by row
@@ -445,7 +672,11 @@ def rosette(svg, rng, pid, cu, cv, r, ring, st):
         a, b = a0 + 2 * math.pi * k / n, a0 + 2 * math.pi * (k + 1) / n
         pts = [(cu, cv)] + [(cu + r * math.cos(a + (b - a) * s / 6), cv + r * math.sin(a + (b - a) * s / 6)) for s in range(7)]
         svg.polygon("%s-petal%d" % (pid, k + 1), c1 if k % 2 == 0 else c2, pts)
+        mid = (a + b) / 2
+        vein = [(cu + 0.35 * r * math.cos(mid), cv + 0.35 * r * math.sin(mid)), (cu + 0.85 * r * math.cos(mid), cv + 0.85 * r * math.sin(mid))]
+        svg.paint_ops.append(lambda p, vein=vein: p.trace(vein, max(0.004, 0.03 * r)))
     svg.circle(pid + "-boss", boss, cu, cv, 0.3 * r)
+    svg.paint_ops.append(lambda p: p.trace(circle_pts(cu, cv, 0.2 * r, 24), max(0.004, 0.025 * r), closed=True))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -513,15 +744,24 @@ def main():
         text = svg.text()
         path = os.path.join(HERE, file_name(entry[0], entry[1]))
         total += svg.count
+        png = svg.paint().png()
+        paint_path = os.path.join(HERE, paint_file_name(entry[0], entry[1]))
         if a.check:
             with open(path) as f:
                 if f.read() != text:
                     print("PROBLEM %s differs from what the script writes (rerun it)" % os.path.basename(path))
                     bad += 1
+            with open(paint_path, "rb") as f:
+                if f.read() != png:
+                    print("PROBLEM %s differs from what the script writes (rerun it)" % os.path.basename(paint_path))
+                    bad += 1
         else:
             with open(path + ".tmp", "w") as f:
                 f.write(text)
             os.replace(path + ".tmp", path)
+            with open(paint_path + ".tmp", "wb") as f:
+                f.write(png)
+            os.replace(paint_path + ".tmp", paint_path)
         print("%-40s %4d shapes" % (os.path.basename(path), svg.count))
     print("%d designs, %d shapes%s" % (len(WINDOWS), total, "; check: " + ("OK" if not bad else "%d problem(s)" % bad) if a.check else ""))
     return 1 if bad else 0

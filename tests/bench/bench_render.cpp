@@ -101,7 +101,7 @@ BENCHMARK(BM_GlassShaderGrid)->Arg(0)->Arg(16)->Unit(benchmark::kMillisecond)->U
 // at 1280×720 with the glass-texture and came features switched on one at a time over a plain base
 // (no cames, no texture), and all together, without the interior pass. Process CPU time (llvmpipe renders on this process's
 // threads); run with --benchmark_enable_random_interleaving=true and compare medians.
-const char* kAppearance[] = {"plain", "cames", "thickness", "streaks", "hammered", "seeds", "all"};
+const char* kAppearance[] = {"plain", "cames", "thickness", "streaks", "hammered", "seeds", "all", "paint"};
 void BM_Appearance(benchmark::State& state) {
   const int variant = static_cast<int>(state.range(0));
   const Frame& f = frame_for("balanced");
@@ -113,6 +113,7 @@ void BM_Appearance(benchmark::State& state) {
   ft.streaks = variant == 3 || (variant == 6 && all.streaks);
   ft.ripple = variant == 4 || (variant == 6 && all.ripple);
   ft.seeds = variant == 5 || (variant == 6 && all.seeds);
+  ft.paint = variant == 7 || (variant == 6 && all.paint);  // grisaille and silver stain (core/paint.h)
   ft.interior = false;  // the windows alone: the knobs' share of the glass shader
   gpu::Renderer r(s.scene, ft, 1280, 720);
   for (auto _ : state) {
@@ -121,7 +122,7 @@ void BM_Appearance(benchmark::State& state) {
   }
   state.SetLabel(kAppearance[variant]);
 }
-BENCHMARK(BM_Appearance)->DenseRange(0, 6)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Repetitions(5);
+BENCHMARK(BM_Appearance)->DenseRange(0, 7)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Repetitions(5);
 
 // The CPU side of a frame: sun, daylight, sky, occlusion and the per-pane spectral lighting.
 void BM_FrameLighting(benchmark::State& state) {
