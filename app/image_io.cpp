@@ -40,6 +40,7 @@
 #include "core/error.h"
 #include "core/exposure.h"
 #include "core/false_color.h"
+#include "core/spectrum.h"
 #include "core/text.h"
 #include "core/tone_map.h"
 
@@ -358,7 +359,7 @@ FrameImage frame_image(const RenderedFrame& f) {
   img.width = f.width;
   img.height = f.height;
   img.rgb.resize(f.rgb.size());
-  for (std::size_t i = 0; i < f.rgb.size(); ++i) img.rgb[i] = 683.0f * f.rgb[i];
+  for (std::size_t i = 0; i < f.rgb.size(); ++i) img.rgb[i] = static_cast<float>(kMaxLuminousEfficacy) * f.rgb[i];
   img.luminance = f.luminance;
   img.sunlit = f.sunlit;
   img.pane.resize(f.surface.size());

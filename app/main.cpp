@@ -1,6 +1,7 @@
 // vitrail: the command-line front end.
 #include <cstdio>
 #include <exception>
+#include <new>
 
 #include <CLI/CLI.hpp>
 
@@ -31,6 +32,10 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const vitrail::InputError& e) {
     std::fprintf(stderr, "vitrail: error: %s\n", e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    // Too large a request for this machine's memory (or the process's limit): the user's to change.
+    std::fprintf(stderr, "vitrail: error: out of memory: a smaller image (--width, --height), scene or span needs less\n");
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vitrail: internal error: %s\n", e.what());

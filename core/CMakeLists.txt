@@ -16,6 +16,7 @@ add_library(vitrail_core STATIC
   mesh.cpp
   occlusion.cpp
   optics.cpp
+  paint.cpp
   pane_lighting.cpp
   polygon.cpp
   quadrature.cpp

@@ -11,6 +11,7 @@
 #include <embree3/rtcore.h>
 #include <glm/geometric.hpp>
 
+#include "core/angles.h"
 #include "core/error.h"
 #include "core/parallel.h"
 
@@ -98,6 +99,7 @@ struct Occlusion::Embree {
     alignas(64) RTCRay16 ray;
     alignas(64) int valid[16];
     RTCIntersectContext context;
+    int lanes = -1;  ///< how many lanes `valid` enables now (−1: not yet set)
     explicit SunPacket(glm::vec3 d) {
       for (int i = 0; i < 16; ++i) {
         ray.org_x[i] = ray.org_y[i] = ray.org_z[i] = 0.f;
@@ -113,16 +115,18 @@ struct Occlusion::Embree {
     }
   };
 
-  // Up to 16 rays of `packet`'s direction from the float origins x, y, z; a bit per ray that is blocked.
-  std::uint32_t occluded(SunPacket& packet, const float* x, const float* y, const float* z, int n) const {
+  // The rays of `packet`'s direction from a block of up to 16 origins; a bit per ray that is blocked.
+  std::uint32_t occluded(SunPacket& packet, const Occlusion::Origins16& o) const {
     RTCRay16& ray = packet.ray;
-    std::copy_n(x, n, ray.org_x);
-    std::copy_n(y, n, ray.org_y);
-    std::copy_n(z, n, ray.org_z);
-    for (int i = 0; i < 16; ++i) {
-      packet.valid[i] = i < n ? -1 : 0;
-      ray.tfar[i] = INFINITY;
+    const int n = o.n;
+    std::copy_n(o.x, 16, ray.org_x);  // whole blocks: fixed-size copies, no per-packet memcpy call
+    std::copy_n(o.y, 16, ray.org_y);
+    std::copy_n(o.z, 16, ray.org_z);
+    if (packet.lanes != n) {
+      for (int i = 0; i < 16; ++i) packet.valid[i] = i < n ? -1 : 0;
+      packet.lanes = n;
     }
+    std::fill_n(ray.tfar, n, INFINITY);  // Embree reads and writes tfar of the enabled lanes only
     rtcOccluded16(packet.valid, scene, &packet.context, &ray);
     std::uint32_t blocked = 0;
     for (int i = 0; i < n; ++i)
@@ -220,10 +224,7 @@ Occlusion::Occlusion(const Scene& scene, const Fidelity& fidelity) : scene_(scen
     const int sky_samples = samples_for_area(fidelity_.sky_samples, area, kMinSkySamples);
     for (const glm::dvec2& uv : stratified_points(pane.polygon, shadow_samples, w.came_width_mm / 2000.0, hash(pane.id))) {
       d.points.push_back(w.frame.to_world(w.center, uv));
-      const glm::dvec3 o = d.points.back() + kRayOffset * d.normal;  // origins are fixed: convert once
-      d.origin_x.push_back(static_cast<float>(o.x));
-      d.origin_y.push_back(static_cast<float>(o.y));
-      d.origin_z.push_back(static_cast<float>(o.z));
+      append(d.origins, glm::vec3(d.points.back() + kRayOffset * d.normal));  // origins are fixed: convert once
     }
     // Cosine-weighted directions about the normal (Malley's method on the concentric disk).
     glm::dvec3 t1, t2;
@@ -264,7 +265,7 @@ Occlusion::Occlusion(const Scene& scene, const Fidelity& fidelity) : scene_(scen
   if (embree_)
     for (const PaneData& d : panes_) {
       sky_rays_ += d.sky_dirs.size();
-      ground_rays_ += d.ground_x.size() * (1 + kGroundSkySamples);
+      ground_rays_ += d.ground_count * (1 + kGroundSkySamples);
     }
 }
 
@@ -307,21 +308,46 @@ void Occlusion::ground_points(PaneData& d, const std::vector<glm::dvec3>& origin
       open += n - std::popcount(embree_->occluded16(&os[k], &ds[k], n));
     }
     sky += static_cast<double>(open) / static_cast<double>(ds.size());
-    d.ground_x.push_back(static_cast<float>(o.x));
-    d.ground_y.push_back(static_cast<float>(o.y));
-    d.ground_z.push_back(static_cast<float>(o.z));
+    append(d.ground, glm::vec3(o));
+    ++d.ground_count;
   }
   d.ground_sky = sky / total;
 }
 
 Occlusion::~Occlusion() = default;
 
-PaneVisibility Occlusion::pane_visibility(const PaneData& pane, glm::dvec3 sun, const std::vector<glm::dvec3>& disk,
-                                          const CieSky* sky, double unobstructed_sky_lux) const {
+void Occlusion::append(std::vector<Origins16>& blocks, glm::vec3 origin) {
+  if (blocks.empty() || blocks.back().n == 16) blocks.emplace_back();
+  Origins16& b = blocks.back();
+  b.x[b.n] = origin.x, b.y[b.n] = origin.y, b.z[b.n] = origin.z;
+  ++b.n;
+}
+
+std::vector<glm::vec3> Occlusion::ground_origins(std::size_t pane) const {
+  std::vector<glm::vec3> out;
+  for (const Origins16& b : panes_[pane].ground)
+    for (int k = 0; k < b.n; ++k) out.push_back({b.x[k], b.y[k], b.z[k]});
+  return out;
+}
+
+// The packets of one frame: one per sun-disk direction and one along the sun for the ground points,
+// their constant fields written once for a whole range of panes (a pane of 16 points then costs one
+// packet fill and one rtcOccluded16 per direction, as a loop over prebuilt packets would).
+struct Occlusion::FramePackets {
+  Embree::SunPacket ground;
+  std::vector<Embree::SunPacket> disk;
+  FramePackets(glm::dvec3 sun, const std::vector<glm::dvec3>& directions) : ground(glm::vec3(sun)) {
+    disk.reserve(directions.size());
+    for (const glm::dvec3& d : directions) disk.emplace_back(glm::vec3(d));
+  }
+};
+
+PaneVisibility Occlusion::pane_visibility(const PaneData& pane, glm::dvec3 sun, FramePackets& packets, const CieSky* sky,
+                                          double unobstructed_sky_lux) const {
   PaneVisibility v;
   v.sky_view = pane.sky_view;
   const double c = std::clamp(glm::dot(pane.normal, sun), -1.0, 1.0);
-  v.incidence_deg = std::acos(c) * 180.0 / std::numbers::pi;
+  v.incidence_deg = angle_between(pane.normal, sun) * (180.0 / std::numbers::pi);  // core/angles.h: accurate near 0 and 180°
   if (sky) {
     // Ratio estimator: the exact unobstructed quadrature × the luminance-weighted open share of
     // the sampled directions (exact when nothing is blocked).
@@ -342,13 +368,8 @@ PaneVisibility Occlusion::pane_visibility(const PaneData& pane, glm::dvec3 sun, 
       // The ground points in sun: one packet of parallel rays per 16 points (no disk: the ground's
       // shadow edges are not resolved at this sampling anyway).
       std::uint64_t lit = 0;
-      const std::size_t points = pane.ground_x.size();
-      Embree::SunPacket packet{glm::vec3(sun)};
-      for (std::size_t k = 0; k < points; k += 16) {
-        const int n = static_cast<int>(std::min<std::size_t>(16, points - k));
-        const std::uint32_t blocked = embree_->occluded(packet, &pane.ground_x[k], &pane.ground_y[k], &pane.ground_z[k], n);
-        lit += static_cast<std::uint64_t>(n - std::popcount(blocked));
-      }
+      for (const Origins16& block : pane.ground)
+        lit += static_cast<std::uint64_t>(block.n - std::popcount(embree_->occluded(packets.ground, block)));
       v.ground_sun = static_cast<double>(lit) / std::max(1, pane.directions);
     }
   }
@@ -360,16 +381,11 @@ PaneVisibility Occlusion::pane_visibility(const PaneData& pane, glm::dvec3 sun, 
   }
   // Packets of 16 parallel rays: one sun-disk direction, 16 sample points.
   std::uint64_t lit = 0, total = 0;
-  const std::size_t points = pane.origin_x.size();
-  for (const glm::dvec3& d : disk) {
-    Embree::SunPacket packet{glm::vec3(d)};
-    for (std::size_t k = 0; k < points; k += 16) {
-      const int n = static_cast<int>(std::min<std::size_t>(16, points - k));
-      const std::uint32_t blocked = embree_->occluded(packet, &pane.origin_x[k], &pane.origin_y[k], &pane.origin_z[k], n);
-      lit += static_cast<std::uint64_t>(n - std::popcount(blocked));
-      total += static_cast<std::uint64_t>(n);
+  for (Embree::SunPacket& packet : packets.disk)
+    for (const Origins16& block : pane.origins) {
+      lit += static_cast<std::uint64_t>(block.n - std::popcount(embree_->occluded(packet, block)));
+      total += static_cast<std::uint64_t>(block.n);
     }
-  }
   v.rays = total;
   v.sunlit_fraction = total > 0 ? static_cast<double>(lit) / static_cast<double>(total) : 0.0;
   return v;
@@ -387,9 +403,12 @@ std::vector<PaneVisibility> Occlusion::evaluate(const Enu& sun_enu, const CieSky
     });
   }
   std::vector<PaneVisibility> out(panes_.size());
-  parallel_for(panes_.size(), [&](std::size_t i) {
-    const std::size_t window = static_cast<std::size_t>(scene_.panes[i].window);
-    out[i] = pane_visibility(panes_[i], sun, disk, sky, facing_sky[window_normal_[window]]);
+  parallel_for_ranges(panes_.size(), [&](std::size_t begin, std::size_t end) {
+    FramePackets packets(sun, disk);
+    for (std::size_t i = begin; i != end; ++i) {
+      const std::size_t window = static_cast<std::size_t>(scene_.panes[i].window);
+      out[i] = pane_visibility(panes_[i], sun, packets, sky, facing_sky[window_normal_[window]]);
+    }
   });
   return out;
 }

@@ -74,12 +74,9 @@ public:
   std::vector<PaneVisibility> evaluate(const Enu& sun, const CieSky* sky) const;
   /// Sample points of a pane (world, before the offset), for tests and the renderer.
   const std::vector<glm::dvec3>& sample_points(std::size_t pane) const { return panes_[pane].points; }
-  /// A pane's ground points as Embree origins (x, y, z; lifted 1 mm), tested toward the sun every frame
-  /// with the sun up (empty without a building).
-  std::array<const std::vector<float>*, 3> ground_origins(std::size_t pane) const {
-    const PaneData& d = panes_[pane];
-    return {&d.ground_x, &d.ground_y, &d.ground_z};
-  }
+  /// A pane's ground points as Embree origins (lifted 1 mm), tested toward the sun every frame with the
+  /// sun up (empty without a building).
+  std::vector<glm::vec3> ground_origins(std::size_t pane) const;
   /// Sky-view rays cast at construction (once per scene, not per frame).
   std::uint64_t sky_rays() const { return sky_rays_; }
   /// Rays cast at construction for the ground points (toward the ground, and their sky views).
@@ -88,9 +85,19 @@ public:
   struct Embree;  // RAII over the device and scene (occlusion.cpp)
 
 private:
+  /// Up to 16 ray origins in float, as one rtcOccluded16 packet takes them (unused lanes zero): a
+  /// packet is filled by three fixed 64-byte copies.
+  struct Origins16 {
+    alignas(64) float x[16] = {};
+    alignas(64) float y[16] = {};
+    alignas(64) float z[16] = {};
+    int n = 0;
+  };
+  static void append(std::vector<Origins16>& blocks, glm::vec3 origin);
+
   struct PaneData {
     std::vector<glm::dvec3> points;     // stratified over the glass inside the cames
-    std::vector<float> origin_x, origin_y, origin_z;  // the points offset by kRayOffset, as Embree takes them
+    std::vector<Origins16> origins;     // the points offset by kRayOffset, as Embree takes them
     glm::dvec3 normal{0};
     std::vector<glm::dvec3> sky_dirs;   // cosine-weighted about the normal, above the horizon
     std::vector<bool> sky_open;         // per direction: not blocked by the building
@@ -98,14 +105,16 @@ private:
     double ground_view = 0;             // share of directions that reach the ground unblocked
     // With a building: the ground points those directions reach, as Embree origins (lifted 1 mm), and
     // each point's own cosine-weighted sky view; the sun test is per frame.
-    std::vector<float> ground_x, ground_y, ground_z;
+    std::vector<Origins16> ground;
+    std::size_t ground_count = 0;
     double ground_sky = 0;              // Σ of the points' sky views / all directions
     int directions = 0;
   };
   void ground_points(PaneData& pane, const std::vector<glm::dvec3>& origins, const std::vector<glm::dvec3>& dirs,
                      const std::vector<double>& t, std::uint64_t seed) const;
-  PaneVisibility pane_visibility(const PaneData& pane, glm::dvec3 sun, const std::vector<glm::dvec3>& disk,
-                                 const CieSky* sky, double unobstructed_sky_lux) const;
+  struct FramePackets;  // one frame's sun-ray packets, set up once per range of panes (occlusion.cpp)
+  PaneVisibility pane_visibility(const PaneData& pane, glm::dvec3 sun, FramePackets& packets, const CieSky* sky,
+                                 double unobstructed_sky_lux) const;
 
   const Scene& scene_;
   Fidelity fidelity_;

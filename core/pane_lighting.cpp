@@ -115,28 +115,10 @@ RenderFeatures render_features(const Scene& scene, const AntiqueDetail& detail) 
     f.streaks = f.streaks || t.streak_amplitude > 0;
     f.seeds = f.seeds || (t.seeds_per_dm2 > 0 && t.seed_contrast > 0);
   }
+  f.paint = scene.fidelity.paint &&
+            std::any_of(scene.windows.begin(), scene.windows.end(), [](const Window& w) { return w.paint != nullptr; });
   f.interior = scene.interior.has_value();
   return f;
-}
-
-std::string shader_defines(const RenderFeatures& f) {
-  std::string s;
-  if (f.sky) s += "#define VITRAIL_SKY 1\n";
-  if (f.cames) s += "#define VITRAIL_CAMES 1\n";
-  if (f.lobe) s += "#define VITRAIL_LOBE 1\n";
-  if (f.thickness_noise) s += "#define VITRAIL_THICKNESS_NOISE 1\n";
-  if (f.ripple) s += "#define VITRAIL_RIPPLE 1\n";
-  if (f.streaks) s += "#define VITRAIL_STREAKS 1\n";
-  if (f.seeds) s += "#define VITRAIL_SEEDS 1\n";
-  return s;
-}
-
-std::string glass_shader_constants() {
-  char line[160];
-  std::snprintf(line, sizeof line,
-                "#define VITRAIL_LEAD_PROFILE_DEPTH %.9g\n#define VITRAIL_STREAK_STREAM %uu\n#define VITRAIL_SEED_STREAM %uu\n",
-                kLeadProfileDepth, static_cast<unsigned>(kStreakStream), static_cast<unsigned>(kSeedStream));
-  return line;
 }
 
 SceneOptics::SceneOptics(const Scene& scene, const WavelengthGrid& grid, OpticsModel model, const AntiqueDetail& detail)
@@ -162,6 +144,18 @@ SceneOptics::SceneOptics(const Scene& scene, const WavelengthGrid& grid, OpticsM
       glasses_.push_back(std::move(d));
     }
     pane_glass_.push_back(it->second);
+  }
+  // The paint over each painted pane at kInteriorPaintSamples stratified points (the interior's beams
+  // and sky take the pane's mean paint transmission: frame_lighting()).
+  if (scene.interior && scene.fidelity.paint) {
+    pane_paint_.resize(scene.panes.size());
+    for (std::size_t p = 0; p < scene.panes.size(); ++p) {
+      const Pane& pane = scene.panes[p];
+      const Window& w = scene.windows[static_cast<std::size_t>(pane.window)];
+      if (!w.paint) continue;
+      for (const glm::dvec2& q : stratified_points(pane.polygon, kInteriorPaintSamples, w.came_width_mm / 2000.0, 0x9a1d7ull + p))
+        pane_paint_[p].push_back(w.paint->layer().sample(q, 0.0));
+    }
   }
 }
 
@@ -255,6 +249,13 @@ FrameLighting frame_lighting(const SceneOptics& optics, const Daylight& daylight
     out.interior->pane_sky.assign(optics.pane_count(), Xyz{});
   }
   InteriorLighting* interior = out.interior ? &*out.interior : nullptr;
+  // Painted detail (core/paint.h): the full trace line's and the full stain's transmittance on the grid.
+  const bool paint_on = scene.fidelity.paint;
+  std::vector<double> trace_filter, stain_filter;
+  if (paint_on && std::any_of(scene.windows.begin(), scene.windows.end(), [](const Window& w) { return w.paint != nullptr; })) {
+    trace_filter = grid.project([](double nm) { return grisaille_transmittance(nm, 1.0); });
+    stain_filter = grid.project([](double nm) { return stain_transmittance(nm); });
+  }
   PaneSpectra spectra;
   std::vector<double> light(n);
   for (std::size_t p = 0; p < optics.pane_count(); ++p) {
@@ -291,7 +292,8 @@ FrameLighting frame_lighting(const SceneOptics& optics, const Daylight& daylight
     const bool facing = sun_up && cos_i > 0;
     const bool lit = facing && sunlit > 0;
     const double a = g.fit_amplitude;
-    Xyz direct_xyz, direct_thin, direct_thick;
+    const bool painted = paint_on && window.paint && !trace_filter.empty();
+    Xyz direct_xyz, direct_thin, direct_thick, direct_trace, direct_stain;
     double weight_sum = 0;
     const Incidence in = facing ? Incidence::from_cosine(cos_i) : Incidence::from_cosine(1.0);
     const auto beam = [&](const PaneGlass& glass) {
@@ -315,11 +317,18 @@ FrameLighting frame_lighting(const SceneOptics& optics, const Daylight& daylight
       s.sunlit = static_cast<float>(sunlit);
       weight_sum = wd + wl;
       store(s.direct, direct_xyz);
+      if (painted) {
+        evaluate_pane(g.glass, in, model, spectra);
+        for (std::size_t i = 0; i < n; ++i) light[i] = direct[i] * spectra.transmittance[i] * trace_filter[i];
+        direct_trace = sunlit * grid.to_xyz(light);
+        for (std::size_t i = 0; i < n; ++i) light[i] = direct[i] * spectra.transmittance[i] * stain_filter[i];
+        direct_stain = sunlit * grid.to_xyz(light);
+      }
     }
 
     // Sky and ground: (E_sky(λ) + E_ground(λ)) T_h(λ), leaving Lambertian (full: /π). The ground's
     // spectrum is scaled so that 683 ∫ȳ E_ground = vis.ground_illuminance_lux, as the sky's is.
-    Xyz sky_xyz, sky_thin, sky_thick;
+    Xyz sky_xyz, sky_thin, sky_thick, sky_trace, sky_stain;
     const double sky_lux = sky_on ? std::max(0.0, vis.sky_illuminance_lux) : 0.0;
     const double ground_lux = std::isfinite(vis.ground_illuminance_lux) ? std::max(0.0, vis.ground_illuminance_lux) : 0.0;
     std::vector<double> ground(n, 0.0);
@@ -336,12 +345,47 @@ FrameLighting frame_lighting(const SceneOptics& optics, const Daylight& daylight
         return scale * grid.to_xyz(light);
       };
       sky_xyz = through(g.hemispherical[0]);
+      if (painted) {
+        std::vector<double> th(n);
+        for (std::size_t i = 0; i < n; ++i) th[i] = g.hemispherical[0][i] * trace_filter[i];
+        sky_trace = through(th);
+        for (std::size_t i = 0; i < n; ++i) th[i] = g.hemispherical[0][i] * stain_filter[i];
+        sky_stain = through(th);
+      }
       if (a > 0) {
         sky_thin = through(g.hemispherical[1]);
         sky_thick = through(g.hemispherical[2]);
       }
       store(s.sky, sky_xyz);
       if (interior) interior->pane_sky[p] = (model == OpticsModel::full ? 1.0 : 1.0 / kPi) * sky_xyz;
+    }
+
+    // Paint: the optical depth per channel of the full trace line and stain over the pane's light at its
+    // lobe peak (as the thickness below); 0 where the pane is dark.
+    if (painted) {
+      s.painted = 1;
+      const Xyz plain = weight_sum * direct_xyz + sky_xyz;
+      const Xyz trace = weight_sum * direct_trace + sky_trace, stain = weight_sum * direct_stain + sky_stain;
+      const auto depth = [](double c, double p) {
+        return c > 0 && p > 0 ? static_cast<float>(std::log(c / p)) : static_cast<float>(c > 0 ? 50.0 : 0.0);
+      };
+      s.paint_tau[0] = depth(plain.x, trace.x);
+      s.paint_tau[1] = depth(plain.y, trace.y);
+      s.paint_tau[2] = depth(plain.z, trace.z);
+      s.stain_tau[0] = depth(plain.x, stain.x);
+      s.stain_tau[1] = depth(plain.y, stain.y);
+      s.stain_tau[2] = depth(plain.z, stain.z);
+    }
+
+    // The interior's light through a painted pane: the pane's mean paint transmission per channel.
+    if (painted && interior && p < optics.pane_paint_count() && !optics.pane_paint(p).empty()) {
+      double m[3] = {0, 0, 0};
+      for (const PaintSample& q : optics.pane_paint(p))
+        for (int c = 0; c < 3; ++c) m[c] += std::exp(-double{s.paint_tau[c]} * q.coverage - double{s.stain_tau[c]} * q.stain);
+      const double inv = 1.0 / static_cast<double>(optics.pane_paint(p).size());
+      const auto dim = [&](Xyz& x) { x = {x.x * m[0] * inv, x.y * m[1] * inv, x.z * m[2] * inv}; };
+      dim(interior->beam[p]);
+      dim(interior->pane_sky[p]);
     }
 
     // Thickness: fitted on the pane as seen at its lobe peak (direct at full view weight, plus sky).
@@ -425,6 +469,14 @@ PaneDetail pane_detail(const PaneShading& s, int pane, glm::dvec2 uv, const UvFo
   return d;
 }
 
+void window_paint(const Window& window, glm::dvec2 uv, const UvFootprint& fp, const RenderFeatures& features,
+                  PaneDetail& detail) {
+  if (!features.paint || !window.paint) return;
+  const PaintSample p = window.paint->layer().sample(uv, std::max(glm::length(fp.dx), glm::length(fp.dy)));
+  detail.paint = p.coverage;
+  detail.stain = p.stain;
+}
+
 double came_coverage(double d, double r, double w) {
   if (!(r > 0)) return 0.0;
   w = std::max(w, 1e-9);
@@ -469,6 +521,8 @@ Xyz shade_pixel(const PaneShading& s, glm::dvec3 lprime, glm::dvec3 view_dir, co
                          features.sky ? double{s.sky[2]} : 0.0};
   if (features.seeds)
     for (double& c : g) c *= detail.seed;
+  if (features.paint && s.painted > 0)
+    for (int c = 0; c < 3; ++c) g[c] *= std::exp(-double{s.paint_tau[c]} * detail.paint - double{s.stain_tau[c]} * detail.stain);
   return {g[0] * (double{s.direct[0]} * k + sky[0]), g[1] * (double{s.direct[1]} * k + sky[1]),
           g[2] * (double{s.direct[2]} * k + sky[2])};
 }

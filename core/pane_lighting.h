@@ -22,9 +22,11 @@
 //   x  = |V − L″|²/2  (= 1 − V·L″, with relative precision near the lobe's peak)
 //   h  = lobe ? lobe_power(x, S.exponent) : 0           (= max(0, V·L″)^n)
 //   g  = thickness ? exp(−S.tau · (f − 1)) : 1                         (per X, Y, Z channel)
-//   XYZ = M · g · (S.direct · (S.diffuse_weight + S.lobe_weight · h) + (sky ? S.sky : 0))
+//   XYZ = M · g · P · (S.direct · (S.diffuse_weight + S.lobe_weight · h) + (sky ? S.sky : 0))
+//   P  = paint ? exp(−c · S.paint_tau − s · S.stain_tau) : 1          (per channel; core/paint.h)
 //   with cames: XYZ = (1 − c) XYZ + c · p(d/r) · lead   (c = came_coverage(), p = lead_profile())
 //   pixel = xyz_to_linear_srgb(XYZ),   luminance = 683 · XYZ.y
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -44,9 +46,10 @@
 
 namespace vitrail {
 
-/// Everything a pixel of one pane needs, for one frame. Plain floats, 24 of them, laid out exactly as
+/// Everything a pixel of one pane needs, for one frame. Plain floats, 32 of them, laid out exactly as
 /// the GLSL `struct PaneShading { vec4 direct_diffuse; vec4 sky_lobe; vec4 tau_exponent; vec4 detail;
-/// vec4 streak_axes; vec4 texture; }` in a std430 SSBO (stride 96 bytes); the byte offsets are in the comments.
+/// vec4 streak_axes; vec4 texture; vec4 paint; vec4 stain; }` in a std430 SSBO (stride 128 bytes); the
+/// byte offsets are in the comments.
 struct PaneShading {
   /// s · XYZ of E(λ) T(λ, θi), E the direct-normal spectral irradiance and s the sunlit fraction,
   /// W m⁻² (times the view weight below, in 1/sr, it is a radiance). Zero unless the sun is up and in
@@ -84,8 +87,38 @@ struct PaneShading {
   float seed_radius = 0;
   /// Seed contrast c: the core transmits 1 − c, the halo up to 1 + c/3, the mean over the seed 1. Offset 92.
   float seed_contrast = 0;
+  /// Painted detail (core/paint.h): per X, Y, Z channel the effective Napierian optical depth of a full
+  /// trace line (coverage 1) over this pane's light, τ_g = ln(C / C_painted), C the pane's XYZ at its
+  /// lobe peak; a pixel of coverage c is scaled by exp(−c τ_g). Offset 96.
+  float paint_tau[3] = {0, 0, 0};
+  /// 1 when the pane's window has a paint layer (and the scene's fidelity paint is on), else 0. Offset 108.
+  float painted = 0;
+  /// The same for the full-strength silver stain, τ_s: exp(−s τ_s). Offset 112.
+  float stain_tau[3] = {0, 0, 0};
+  float unused = 0;  ///< Offset 124.
 };
-static_assert(sizeof(PaneShading) == 96, "PaneShading must match the std430 layout of glass.frag");
+static_assert(sizeof(PaneShading) == 128, "PaneShading must match the std430 layout of glass.frag");
+// Every field at the std430 offset of its glass.frag component (a vec4 is 16-aligned, its components
+// follow at +4): a reordered or resized field fails to compile instead of shading with the wrong value.
+static_assert(offsetof(PaneShading, direct) == 0, "glass.frag direct_diffuse.xyz");
+static_assert(offsetof(PaneShading, diffuse_weight) == 12, "glass.frag direct_diffuse.w");
+static_assert(offsetof(PaneShading, sky) == 16, "glass.frag sky_lobe.xyz");
+static_assert(offsetof(PaneShading, lobe_weight) == 28, "glass.frag sky_lobe.w");
+static_assert(offsetof(PaneShading, tau) == 32, "glass.frag tau_exponent.xyz");
+static_assert(offsetof(PaneShading, exponent) == 44, "glass.frag tau_exponent.w");
+static_assert(offsetof(PaneShading, sunlit) == 48, "glass.frag detail.x");
+static_assert(offsetof(PaneShading, thickness_amplitude) == 52, "glass.frag detail.y");
+static_assert(offsetof(PaneShading, ripple_amplitude) == 56, "glass.frag detail.z");
+static_assert(offsetof(PaneShading, noise_frequency) == 60, "glass.frag detail.w");
+static_assert(offsetof(PaneShading, streak_axes) == 64, "glass.frag streak_axes");
+static_assert(offsetof(PaneShading, streak_amplitude) == 80, "glass.frag texture.x");
+static_assert(offsetof(PaneShading, seed_cells) == 84, "glass.frag texture.y");
+static_assert(offsetof(PaneShading, seed_radius) == 88, "glass.frag texture.z");
+static_assert(offsetof(PaneShading, seed_contrast) == 92, "glass.frag texture.w");
+static_assert(offsetof(PaneShading, paint_tau) == 96, "glass.frag paint.xyz");
+static_assert(offsetof(PaneShading, painted) == 108, "glass.frag paint.w");
+static_assert(offsetof(PaneShading, stain_tau) == 112, "glass.frag stain.xyz");
+static_assert(alignof(PaneShading) <= 16 && sizeof(PaneShading) % 16 == 0, "std430 array stride of a vec4 struct");
 
 /// The ripple noise runs this many times finer than the thickness noise.
 inline constexpr double kRippleOctave = 4.0;
@@ -128,7 +161,7 @@ struct UvFootprint {
   glm::dvec2 dx{0}, dy{0};
 };
 
-/// Shader features; each is a `#define` of the GLSL variant (shader_defines()) and a switch of the CPU
+/// Shader features; each is a `#define` of the GLSL variant (gpu shader_defines()) and a switch of the CPU
 /// renderer, so both compute the same image.
 struct RenderFeatures {
   bool sky = true;               ///< VITRAIL_SKY: the transmitted sky term
@@ -139,6 +172,7 @@ struct RenderFeatures {
   bool ripple = false;           ///< VITRAIL_RIPPLE (the hammered surface)
   bool streaks = false;          ///< VITRAIL_STREAKS: streaks and cords (with VITRAIL_THICKNESS_NOISE)
   bool seeds = false;            ///< VITRAIL_SEEDS: seeds and bubbles
+  bool paint = false;            ///< VITRAIL_PAINT: the windows' painted detail (core/paint.h)
   bool interior = false;         ///< the lit interior (GPU: gpu/interior_pass.h; the CPU renderer draws
                                  ///< windows only and ignores it, docs/interior.md)
 };
@@ -147,11 +181,11 @@ struct RenderFeatures {
 /// in the scene, the interior only when the scene has one.
 /// The lobe is on (a caller may turn it off).
 RenderFeatures render_features(const Scene& scene, const AntiqueDetail& detail);
-/// "#define VITRAIL_SKY 1\n..." for the features that are on, one line each, to insert after #version.
-std::string shader_defines(const RenderFeatures& features);
-/// The constants glass.frag shares with this header, as #defines (VITRAIL_LEAD_PROFILE_DEPTH,
-/// VITRAIL_STREAK_STREAM, VITRAIL_SEED_STREAM), inserted after shader_defines(): one source of truth.
-std::string glass_shader_constants();
+// The GLSL side of RenderFeatures (its #defines) and of this header's constants (kLeadProfileDepth,
+// kRippleOctave, kLobeSeriesLimit, the hash streams) is gpu/shader_defines.h.
+
+/// Points per painted pane for its mean paint transmission in the interior's light.
+inline constexpr int kInteriorPaintSamples = 32;
 
 /// Per scene, per glass: what does not change from frame to frame (the glass on the grid and its
 /// hemispherical transmittance). The scene must outlive this.
@@ -180,6 +214,10 @@ public:
     std::vector<double> hemispherical[3];
   };
   const GlassData& glass_data(std::size_t pane) const { return glasses_[pane_glass_[pane]]; }
+  /// The paint at kInteriorPaintSamples points of a painted pane (scenes with an interior and paint on;
+  /// empty otherwise): the interior's light through the pane takes their mean transmission.
+  std::size_t pane_paint_count() const { return pane_paint_.size(); }
+  const std::vector<PaintSample>& pane_paint(std::size_t pane) const { return pane_paint_[pane]; }
 
 private:
   const Scene& scene_;
@@ -188,6 +226,7 @@ private:
   AntiqueDetail detail_;
   std::vector<GlassData> glasses_;
   std::vector<std::size_t> pane_glass_;
+  std::vector<std::vector<PaintSample>> pane_paint_;
 };
 
 /// The light arriving at the building for one frame.
@@ -211,7 +250,8 @@ struct InteriorLighting {
   /// down or behind the pane.
   std::vector<Xyz> beam;
   /// Per pane: the transmitted sky radiance leaving the pane into the room, Lambertian,
-  /// E_sky(λ) T_h(λ) / π, W m⁻² sr⁻¹ (both optics models).
+  /// E_sky(λ) T_h(λ) / π, W m⁻² sr⁻¹ (both optics models). `beam` and this are scaled by the pane's
+  /// mean paint transmission when its window is painted (per pane, not per point: docs/model.md).
   std::vector<Xyz> pane_sky;
   /// Per window: the glass-area mean of pane_sky (the real-time sky term's source radiance).
   std::vector<Xyz> window_sky;
@@ -258,6 +298,8 @@ struct PaneDetail {
   double thickness_factor = 1;  ///< f: the glass is f × its nominal thickness here
   glm::dvec3 ripple{0};         ///< w in [−1, 1]³: the exit direction tilts by ripple_amplitude · w
   double seed = 1;              ///< M: the seed's redistribution of the transmitted light (1 off seeds)
+  double paint = 0;             ///< c: grisaille coverage (core/paint.h PaintLayer::sample; 0 without paint)
+  double stain = 0;             ///< s: silver-stain strength
 };
 /// Hash streams of the noise: thickness 4·pane, ripple 4·pane + 1..3, streaks 4·pane + kStreakStream,
 /// seeds 4·pane + kSeedStream + 0..3 (uint arithmetic, wrapping, as in GLSL).
@@ -271,6 +313,7 @@ inline constexpr std::uint32_t kSeedStream = 0x80000000u;
 ///   M = 1 + c · φ · b(t) inside a seed, b(t) = (3t² − 1)(1 − t²), t the distance from its centre over
 ///       its radius R (cells), φ = 1 / (1 + (S ω / R)²); 1 elsewhere.
 /// Features that are off give f = 1, w = 0, M = 1. The footprint-free overload uses ω = 0.
+/// The paint (c, s) is not set here: the renderer samples the window's PaintLayer (window_paint()).
 PaneDetail pane_detail(const PaneShading& s, int pane, glm::dvec2 uv, const UvFootprint& fp, const RenderFeatures& features);
 PaneDetail pane_detail(const PaneShading& s, int pane, glm::dvec2 uv, const RenderFeatures& features);
 
@@ -288,6 +331,11 @@ double pixel_radiance_scale(const PaneShading& s, double x, const RenderFeatures
 /// point toward the eye; `lprime` FrameLighting::lprime.
 Xyz shade_pixel(const PaneShading& s, glm::dvec3 lprime, glm::dvec3 view_dir, const PaneDetail& detail,
                 const RenderFeatures& features);
+
+/// The paint of a window at uv for a pixel of footprint fp (ω = max(|fp.dx|, |fp.dy|)), written into
+/// detail.paint and detail.stain; nothing without a layer or with the feature off.
+void window_paint(const Window& window, glm::dvec2 uv, const UvFootprint& fp, const RenderFeatures& features,
+                  PaneDetail& detail);
 
 /// The pixel with its lead: (1 − c) glass + c · lead_profile(s) · lead, c = coverage (came_coverage()),
 /// s = distance from the border / half came width.

@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/illuminance.h"
+#include "core/spectrum.h"
 
 namespace vitrail {
 
@@ -27,9 +28,9 @@ SeriesFrame series_frame(const FramePipeline& pipeline, const Frame& frame) {
     p.ground_illuminance_lux = v.ground_illuminance_lux;
     p.illuminance_lux = p.direct_illuminance_lux + v.sky_illuminance_lux + v.ground_illuminance_lux;
     const Xyz xyz = shade_pixel(frame.lighting.panes[i], frame.lighting.lprime, -w.frame.n, PaneDetail{}, head_on);
-    p.luminance_cd_m2 = 683.0 * xyz.y;
+    p.luminance_cd_m2 = kMaxLuminousEfficacy * xyz.y;
     const Rgb rgb = xyz_to_linear_srgb(xyz);
-    p.rgb = {683.0 * rgb.r, 683.0 * rgb.g, 683.0 * rgb.b};
+    p.rgb = {kMaxLuminousEfficacy * rgb.r, kMaxLuminousEfficacy * rgb.g, kMaxLuminousEfficacy * rgb.b};
   }
   return s;
 }

@@ -8,6 +8,7 @@
 
 #include <GeographicLib/Math.hpp>
 
+#include "core/angles.h"
 #include "core/deltat.h"
 #include "core/error.h"
 #include "core/fast_trig.h"
@@ -158,8 +159,7 @@ SolarPosition solar_position(Instant t, const Observer& observer, const TimeScal
 
 double incidence_angle_deg(const SolarPosition& p, double tilt_deg, double azimuth_deg) {
   const Enu n = enu_from_az_el(azimuth_deg, 90.0 - tilt_deg);
-  const double c = p.sun.east * n.east + p.sun.north * n.north + p.sun.up * n.up;
-  return std::acos(std::clamp(c, -1.0, 1.0)) * (180.0 / Math::pi());
+  return angle_between({p.sun.east, p.sun.north, p.sun.up}, {n.east, n.north, n.up}) * (180.0 / Math::pi());
 }
 
 // ------------------------------------------------------------------------------------ day events

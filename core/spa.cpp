@@ -6,6 +6,7 @@
 
 #include <GeographicLib/Math.hpp>
 
+#include "core/angles.h"  // safe_asin_deg, safe_acos_deg: tolerate rounding past ±1, assert beyond it
 #include "core/fast_trig.h"
 
 namespace vitrail::spa {
@@ -15,10 +16,6 @@ namespace {
 using GeographicLib::Math;
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kRad = 180.0 / std::numbers::pi;
-
-// asin/acos that tolerate rounding just past ±1 but still fail loudly on a real bug (pbrt's SafeAcos).
-double safe_asin_deg(double x) { return std::asin(std::clamp(x, -1.0, 1.0)) * kRad; }
-double safe_acos_deg(double x) { return std::acos(std::clamp(x, -1.0, 1.0)) * kRad; }
 
 double limit_180(double deg) {  // [-180, 180), as A.2.11
   deg = limit_degrees(deg);
@@ -231,10 +228,13 @@ Topocentric topocentric(double alpha, double delta, double nu, double R, const S
   return t;
 }
 
-double equation_of_time(const Geocentric& g) {
-  const double jme = g.jme;
-  const double M = limit_degrees(
+double sun_mean_longitude(double jme) {
+  return limit_degrees(
       280.4664567 + jme * (360007.6982779 + jme * (0.03032028 + jme * (1.0 / 49931.0 + jme * (-1.0 / 15300.0 + jme * (-1.0 / 2000000.0))))));
+}
+
+double equation_of_time(const Geocentric& g) {
+  const double M = sun_mean_longitude(g.jme);
   double minutes = 4.0 * (M - 0.0057183 - g.alpha + g.del_psi * std::cos(g.epsilon * kDeg));
   minutes -= 1440.0 * std::trunc(minutes / 1440.0);
   if (minutes > 20.0) minutes -= 1440.0;

@@ -65,7 +65,9 @@ Topocentric topocentric(double alpha, double delta, double nu, double R, const S
 /// Eq. 42: atmospheric refraction (deg) for an unrefracted elevation e0 (deg), zero once the sun
 /// (with its radius) is below the horizon, as the report's reference code does.
 double refraction(double e0, const Site& site);
-/// Equation of time in minutes (A.1), limited to ±20 min.
+/// The sun's mean longitude M in degrees, [0, 360), of the Julian ephemeris millennium `jme` (A.2).
+double sun_mean_longitude(double jme);
+/// Equation of time in minutes (A.1) with M = sun_mean_longitude(g.jme), limited to ±20 min.
 double equation_of_time(const Geocentric& g);
 
 /// Sunrise, transit and sunset of one UT day by appendix A.2, as fractions of that day from 0 UT

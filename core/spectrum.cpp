@@ -260,8 +260,9 @@ double luminance(const WavelengthGrid& grid, std::span<const double> values) {
 }
 
 Rgb xyz_to_linear_srgb(const Xyz& c) {
-  return {3.2406 * c.x - 1.5372 * c.y - 0.4986 * c.z, -0.9689 * c.x + 1.8758 * c.y + 0.0415 * c.z,
-          0.0557 * c.x - 0.2040 * c.y + 1.0570 * c.z};
+  const auto& m = kXyzToLinearSrgb;
+  return {m[0][0] * c.x + m[0][1] * c.y + m[0][2] * c.z, m[1][0] * c.x + m[1][1] * c.y + m[1][2] * c.z,
+          m[2][0] * c.x + m[2][1] * c.y + m[2][2] * c.z};
 }
 
 Xyz linear_srgb_to_xyz(const Rgb& c) {

@@ -109,12 +109,19 @@ private:
   std::array<std::vector<double>, 3> band_;
 };
 
-/// Luminous efficacy of radiation at 555 nm used by the photometric definitions (lm/W).
+/// K_cd = 683 lm/W, the luminous efficacy of monochromatic radiation of frequency 540 THz (≈ 555 nm),
+/// by which the SI defines the candela (SI Brochure, 9th edition, 2019, §2.3.1); the CIE photometric
+/// quantities are K_cd ∫ ȳ(λ) S(λ) dλ. The only copy of the number: the GLSL gets it as VITRAIL_EFFICACY
+/// (gpu/shader_defines.h).
 inline constexpr double kMaxLuminousEfficacy = 683.0;
 /// 683 lm/W × Y: cd/m² for a spectral radiance (W m⁻² sr⁻¹ nm⁻¹), lux for an irradiance.
 double luminance(const WavelengthGrid& grid, std::span<const double> values);
 
-/// XYZ → linear sRGB with the IEC 61966-2-1 matrix (D65 white; Y = 1 white → RGB ≈ 1, 1, 1).
+/// The IEC 61966-2-1 matrix XYZ → linear sRGB (rows R, G, B; D65 white): xyz_to_linear_srgb()'s, and the
+/// shaders' as VITRAIL_XYZ_TO_LINEAR_SRGB (gpu/shader_defines.h).
+inline constexpr double kXyzToLinearSrgb[3][3] = {
+    {3.2406, -1.5372, -0.4986}, {-0.9689, 1.8758, 0.0415}, {0.0557, -0.2040, 1.0570}};
+/// XYZ → linear sRGB with kXyzToLinearSrgb (Y = 1 white → RGB ≈ 1, 1, 1).
 Rgb xyz_to_linear_srgb(const Xyz& xyz);
 /// Linear sRGB → XYZ, the inverse IEC 61966-2-1 matrix.
 Xyz linear_srgb_to_xyz(const Rgb& rgb);

@@ -50,6 +50,7 @@ add_library(vitrail_gpu STATIC
   gl.cpp
   interior_pass.cpp
   renderer.cpp
+  shader_defines.cpp
 )
 vitrail_embed_shaders(vitrail_gpu ${VITRAIL_SHADER_FILES})
 target_link_libraries(vitrail_gpu PUBLIC vitrail_core PkgConfig::epoxy PkgConfig::egl glfw

@@ -9,6 +9,7 @@
 #include "core/exposure.h"
 #include "core/spectrum.h"
 #include "core/tone_map.h"
+#include "gpu/shader_defines.h"
 #include "vitrail/shaders.h"
 
 namespace vitrail::gpu {
@@ -20,7 +21,8 @@ Program display_program() {
   // "#line 2" keeps the compiler's line numbers those of the file.
   const Shader frag(GL_FRAGMENT_SHADER,
                     shader_with_prelude(shaders::shader_source("display.frag"),
-                                        tone_map_shader_defines() + false_color_shader_defines() + "#line 2\n"),
+                                        tone_map_shader_defines() + false_color_shader_defines() + shader_constants() +
+                                            "#line 2\n"),
                     "display.frag");
   return Program({std::cref(vert), std::cref(frag)});
 }
@@ -46,18 +48,18 @@ void Display::draw_rect(const Framebuffer& frame, const PixelRect& target, doubl
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);
   program_.use();
-  glUniform2i(0, target.x, target.y);
-  glUniform1f(1, static_cast<float>(kMaxLuminousEfficacy / saturation_luminance(ev100)));
-  glUniform1i(2, scale ? scale->bands() : 0);
+  glUniform2i(display_uniform::kOrigin, target.x, target.y);
+  glUniform1f(display_uniform::kScale, static_cast<float>(kMaxLuminousEfficacy / saturation_luminance(ev100)));
+  glUniform1i(display_uniform::kFcBands, scale ? scale->bands() : 0);
   if (scale) {
     VITRAIL_CHECK(scale->bands() <= kMaxFalseColorBands);
-    glUniform1f(3, static_cast<float>(std::log10(scale->min_cd_m2())));
-    glUniform1f(4, static_cast<float>(scale->bands_per_decade));
-    glUniform1f(5, static_cast<float>(kMaxLuminousEfficacy));
+    glUniform1f(display_uniform::kFcLogMin, static_cast<float>(std::log10(scale->min_cd_m2())));
+    glUniform1f(display_uniform::kFcPerDecade, static_cast<float>(scale->bands_per_decade));
+    glUniform1f(display_uniform::kFcEfficacy, static_cast<float>(kMaxLuminousEfficacy));
     std::vector<float> table;
     for (int b = 0; b < scale->bands(); ++b)
       for (std::uint8_t c : false_color_band_rgb8(b, *scale)) table.push_back(static_cast<float>(c) / 255.0f);
-    glUniform3fv(6, scale->bands(), table.data());
+    glUniform3fv(display_uniform::kFcTable, scale->bands(), table.data());
   }
   glBindTextureUnit(0, frame.color_texture());
   empty_.bind();

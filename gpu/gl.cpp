@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "gpu/context.h"
+#include "gpu/shader_defines.h"
 #include "vitrail/shaders.h"
 
 namespace vitrail::gpu {
@@ -97,12 +98,17 @@ void delete_framebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
 
 void check_gl(std::string_view where) {
   std::string problems;
+  bool out_of_memory = false;
   for (int i = 0; i < 16; ++i) {  // glGetError returns each recorded flag once
     const GLenum error = glGetError();
     if (error == GL_NO_ERROR) break;
+    out_of_memory = out_of_memory || error == GL_OUT_OF_MEMORY;
     problems += problems.empty() ? "" : ", ";
     problems += gl_error_name(error);
   }
+  if (out_of_memory)
+    throw GpuOutOfMemory("the GPU ran out of memory (GL_OUT_OF_MEMORY) for " + std::string(where) +
+                         ": a smaller image (--width, --height) or scene needs less");
   for (const std::string& message : take_gl_debug_errors()) {
     problems += problems.empty() ? "" : "; ";
     problems += message;
@@ -143,7 +149,10 @@ std::string shader_with_prelude(std::string_view source, const std::string& extr
 }
 
 Shader Shader::embedded(std::string_view file_name) {
-  return Shader(stage_for(file_name), shaders::shader_source(file_name), std::string(file_name));
+  // Every stage sees the constants it shares with C++ (gpu/shader_defines.h); "#line 2" keeps the
+  // compiler's line numbers those of the file.
+  return Shader(stage_for(file_name), shader_with_prelude(shaders::shader_source(file_name), shader_constants() + "#line 2\n"),
+                std::string(file_name));
 }
 
 Program::Program(std::initializer_list<std::reference_wrapper<const Shader>> shaders)
@@ -250,7 +259,8 @@ Framebuffer::Framebuffer(int width, int height) : width_(width), height_(height)
   glNamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, depth_.get(), 0);
   const GLenum outputs[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
   glNamedFramebufferDrawBuffers(fbo, 3, outputs);
-  check_gl("Framebuffer (RGBA32F + R32I + R32F + depth)");
+  check_gl("the " + std::to_string(width) + "x" + std::to_string(height) + " frame's buffers (" +
+           std::to_string(28 * static_cast<long long>(width) * height >> 20) + " MiB: RGBA32F + R32I + R32F + depth)");
   const GLenum status = glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     throw GlError("Framebuffer (RGBA32F + R32I + R32F + depth) incomplete: glCheckFramebufferStatus = " +

@@ -17,6 +17,8 @@
 
 #include <epoxy/gl.h>
 
+#include "core/error.h"
+
 namespace vitrail::gpu {
 
 class GlError : public std::runtime_error {
@@ -24,8 +26,16 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+/// GL_OUT_OF_MEMORY: the request (an image size, a scene's buffers) is more than the GPU or the
+/// driver's memory holds. Not a bug: an InputError, so the user gets one line and exit status 2.
+class GpuOutOfMemory : public InputError {
+public:
+  using InputError::InputError;
+};
+
 /// Throws GlError naming `where` when glGetError reports errors or, in Debug builds, when KHR_debug
-/// delivered high-severity messages since the last check; otherwise does nothing.
+/// delivered high-severity messages since the last check (GpuOutOfMemory when one of the errors is
+/// GL_OUT_OF_MEMORY); otherwise does nothing.
 void check_gl(std::string_view where);
 
 /// Owns one GL name; Delete is called with it unless it is 0.
@@ -72,7 +82,8 @@ std::string shader_with_prelude(std::string_view source, const std::string& extr
 class Shader {
 public:
   Shader(GLenum stage, std::string_view source, std::string name);
-  /// gpu/shaders/<file_name> from the embedded sources, stage from the extension.
+  /// gpu/shaders/<file_name> from the embedded sources, stage from the extension, with
+  /// shader_constants() (gpu/shader_defines.h) after its #version line.
   static Shader embedded(std::string_view file_name);
   /// .vert .frag .comp .geom .tesc .tese → the GL stage; std::invalid_argument otherwise.
   static GLenum stage_for(std::string_view file_name);

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/occlusion.h"
 #include "core/polygon.h"
+#include "gpu/shader_defines.h"
 
 #include "vitrail/shaders.h"
 
@@ -46,7 +47,8 @@ Program interior_program(bool sun_down) {
   const Shader vert(GL_VERTEX_SHADER, shader_with_prelude(shaders::shader_source("interior.vert"), defines), "interior.vert");
   const Shader frag(GL_FRAGMENT_SHADER,
                     shader_with_prelude(shaders::shader_source("interior.frag"),
-                                        (sun_down ? std::string("#define VITRAIL_SUN_DOWN 1\n") : std::string()) + defines),
+                                        (sun_down ? std::string("#define VITRAIL_SUN_DOWN 1\n") : std::string()) +
+                                            shader_constants() + defines),
                     "interior.frag");
   return Program({std::cref(vert), std::cref(frag)});
 }
@@ -128,7 +130,7 @@ InteriorPass::InteriorPass(const Scene& scene, const InteriorOptions& options)
   if (options_.haze.on()) {
     if (options.haze_steps < 1 || options.haze_steps > 256) throw InputError("haze steps must be 1..256");
     beammap_ = std::make_unique<Program>(Program::embedded({"beammap.vert", "beammap.frag"}));
-    haze_ = std::make_unique<Program>(Program::embedded({"haze.vert", "haze.frag"}));
+    haze_ = std::make_unique<Program>(Program::embedded({"haze.vert", "haze.frag"}));  // with shader_constants()
     // Every pane as world triangles with its window's normal and its index (beammap.vert).
     struct PaneVertex {
       float position[3], normal[3];

@@ -3,18 +3,18 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/error.h"
+#include "gpu/shader_defines.h"
 
 #include "vitrail/shaders.h"
 
 namespace vitrail::gpu {
 
 Program glass_program(const RenderFeatures& features) {
-  const std::string defines = shader_defines(features);
+  const std::string defines = shader_defines(features) + shader_constants();  // gpu/shader_defines.h
   const Shader vert(GL_VERTEX_SHADER, shader_with_prelude(shaders::shader_source("glass.vert"), defines), "glass.vert");
   const Shader frag(GL_FRAGMENT_SHADER,
                     shader_with_prelude(shaders::shader_source("glass.frag"),
-                                 defines + glass_shader_constants() + std::string(shaders::shader_source("noise.glsl")) +
-                                     "\n#line 2\n"),
+                                 defines + std::string(shaders::shader_source("noise.glsl")) + "\n#line 2\n"),
                     "glass.frag");
   return Program({std::cref(vert), std::cref(frag)});
 }
@@ -55,6 +55,40 @@ Renderer::Renderer(const Scene& scene, const RenderFeatures& features, int width
   static_assert(sizeof(PaneFrame) == 48);
   std::vector<PaneFrame> frames(std::max<std::size_t>(1, scene.panes.size()), PaneFrame{});
   std::vector<float> points;
+  // The windows' paint layers (core/paint.h; glass.frag PaintLayer, bindings 3-5), each once.
+  struct PaintLayerData {
+    float rect[4];
+    float scale[4];
+    std::uint32_t info[4];
+  };
+  static_assert(sizeof(PaintLayerData) == 48);
+  std::vector<PaintLayerData> layers;
+  std::vector<std::uint32_t> levels, texels;
+  std::vector<std::uint32_t> window_layer(scene.windows.size(), 0u);
+  for (std::size_t wi = 0; wi < scene.windows.size(); ++wi) {
+    const PaintSource* source = features.paint ? scene.windows[wi].paint.get() : nullptr;
+    if (!source) continue;
+    for (std::size_t o = 0; o < wi && window_layer[wi] == 0; ++o)
+      if (scene.windows[o].paint.get() == source) window_layer[wi] = window_layer[o];
+    if (window_layer[wi] != 0) continue;
+    const PaintLayer* L = &source->layer();
+    const glm::dvec2 tpm = L->texels_per_metre();
+    layers.push_back({{static_cast<float>(L->lo.x), static_cast<float>(L->lo.y), static_cast<float>(L->hi.x), static_cast<float>(L->hi.y)},
+                      {static_cast<float>(std::max(tpm.x, tpm.y)), 0.f, 0.f, 0.f},
+                      {static_cast<std::uint32_t>(levels.size() / 4), static_cast<std::uint32_t>(L->levels()), 0u, 0u}});
+    const auto base = static_cast<std::uint32_t>(texels.size());
+    for (int k = 0; k < L->levels(); ++k)
+      levels.insert(levels.end(), {base + L->offsets[static_cast<std::size_t>(k)], static_cast<std::uint32_t>(L->widths[static_cast<std::size_t>(k)]),
+                                   static_cast<std::uint32_t>(L->heights[static_cast<std::size_t>(k)]), 0u});
+    texels.insert(texels.end(), L->texels.begin(), L->texels.end());
+    window_layer[wi] = static_cast<std::uint32_t>(layers.size());
+  }
+  if (layers.empty()) layers.push_back({});
+  if (levels.empty()) levels.assign(4, 0u);
+  if (texels.empty()) texels.assign(1, 0u);
+  paint_layers_.set_data(layers);
+  paint_levels_.set_data(levels);
+  paint_texels_.set_data(texels);
   for (std::size_t p = 0; p < scene.panes.size(); ++p) {
     const Pane& pane = scene.panes[p];
     const Window& w = scene.windows[static_cast<std::size_t>(pane.window)];
@@ -62,7 +96,8 @@ Renderer::Renderer(const Scene& scene, const RenderFeatures& features, int width
     const double r = features.cames ? std::max(0.0, w.came_width_mm / 2000.0) : 0.0;
     f = {{static_cast<float>(w.frame.u.x), static_cast<float>(w.frame.u.y), static_cast<float>(w.frame.u.z), static_cast<float>(r)},
          {static_cast<float>(w.frame.v.x), static_cast<float>(w.frame.v.y), static_cast<float>(w.frame.v.z), 0.f},
-         {static_cast<std::uint32_t>(points.size() / 2), static_cast<std::uint32_t>(pane.polygon.size()), 0u, 0u}};
+         {static_cast<std::uint32_t>(points.size() / 2), static_cast<std::uint32_t>(pane.polygon.size()),
+          window_layer[static_cast<std::size_t>(pane.window)], 0u}};
     for (const glm::dvec2& q : pane.polygon) {
       points.push_back(static_cast<float>(q.x));
       points.push_back(static_cast<float>(q.y));
@@ -108,20 +143,23 @@ void Renderer::draw(const FrameLighting& lighting) {
   framebuffer_.clear();
   program_.use();
   const glm::mat4 vp = camera_.view_projection();
-  glUniformMatrix4fv(0, 1, GL_FALSE, glm::value_ptr(vp));
-  glUniform3f(1, static_cast<float>(camera_.position.x), static_cast<float>(camera_.position.y),
+  glUniformMatrix4fv(glass_uniform::kViewProjection, 1, GL_FALSE, glm::value_ptr(vp));
+  glUniform3f(glass_uniform::kCamera, static_cast<float>(camera_.position.x), static_cast<float>(camera_.position.y),
               static_cast<float>(camera_.position.z));
-  glUniform3f(2, static_cast<float>(lighting.lprime.x), static_cast<float>(lighting.lprime.y),
+  glUniform3f(glass_uniform::kLprime, static_cast<float>(lighting.lprime.x), static_cast<float>(lighting.lprime.y),
               static_cast<float>(lighting.lprime.z));
-  glUniform3f(3, static_cast<float>(lighting.lead.x), static_cast<float>(lighting.lead.y), static_cast<float>(lighting.lead.z));
+  glUniform3f(glass_uniform::kLead, static_cast<float>(lighting.lead.x), static_cast<float>(lighting.lead.y), static_cast<float>(lighting.lead.z));
   const PixelSteps steps = pixel_steps(camera_);
-  glUniform3f(4, static_cast<float>(steps.x.x), static_cast<float>(steps.x.y), static_cast<float>(steps.x.z));
-  glUniform3f(5, static_cast<float>(steps.y.x), static_cast<float>(steps.y.y), static_cast<float>(steps.y.z));
-  glUniform3f(6, static_cast<float>(camera_.forward.x), static_cast<float>(camera_.forward.y),
+  glUniform3f(glass_uniform::kStepX, static_cast<float>(steps.x.x), static_cast<float>(steps.x.y), static_cast<float>(steps.x.z));
+  glUniform3f(glass_uniform::kStepY, static_cast<float>(steps.y.x), static_cast<float>(steps.y.y), static_cast<float>(steps.y.z));
+  glUniform3f(glass_uniform::kForward, static_cast<float>(camera_.forward.x), static_cast<float>(camera_.forward.y),
               static_cast<float>(camera_.forward.z));
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, shading_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, frames_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, outlines_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, paint_layers_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, paint_levels_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, paint_texels_.id());
   draw_geometry();
   if (interior_) {
     interior_->draw(vp);

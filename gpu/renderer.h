@@ -1,6 +1,6 @@
 #pragma once
 // The GPU renderer: the scene's windows through gpu/shaders/glass.{vert,frag} into a float framebuffer,
-// the same image as render_cpu() (docs/rendering.md). Per frame only the PaneShading buffer (96 bytes a
+// the same image as render_cpu() (docs/rendering.md). Per frame only the PaneShading buffer (128 bytes a
 // pane) and the camera uniforms change; geometry and the program variant are built once.
 #include <map>
 #include <memory>
@@ -14,8 +14,8 @@
 
 namespace vitrail::gpu {
 
-/// The glass program for a feature set: `#version`, shader_defines(features), noise.glsl (fragment
-/// stage), then the file's text. Throws GlError with the compiler log.
+/// The glass program for a feature set: `#version`, shader_defines(features), shader_constants()
+/// (gpu/shader_defines.h), noise.glsl (fragment stage), then the file's text. Throws GlError with the compiler log.
 Program glass_program(const RenderFeatures& features);
 
 class Renderer {
@@ -57,6 +57,7 @@ private:
   Program baseline_;
   Buffer vertices_, indices_, shading_;
   Buffer frames_, outlines_;  // glass.frag PaneFrame per pane and the panes' outline points (binding 1, 2)
+  Buffer paint_layers_, paint_levels_, paint_texels_;  // the windows' paint layers (bindings 3, 4, 5; core/paint.h)
   VertexArray vao_;
   Framebuffer framebuffer_;
   std::size_t pane_count_ = 0, came_count_ = 0, enclosure_count_ = 0;  // indices per range

@@ -13,10 +13,12 @@ add_executable(test_core
   core/test_sky.cpp
   core/test_spa.cpp
   core/test_solar.cpp
+  core/test_angles.cpp
   core/test_spectrum.cpp
   core/test_windows.cpp
   core/test_events.cpp
   core/test_render_cpu.cpp
+  core/test_paint.cpp
   core/test_window_geometry.cpp
   core/test_tone_map.cpp
   core/test_false_color.cpp
@@ -27,6 +29,8 @@ add_executable(test_core
   core/test_svg_design.cpp
   core/test_toml_guard.cpp
   core/test_csv.cpp
+  core/test_default_view.cpp
+  core/test_stone.cpp
 )
 target_link_libraries(test_core PRIVATE vitrail_core GTest::gtest_main vitrail_options)
 target_compile_definitions(test_core PRIVATE VITRAIL_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")

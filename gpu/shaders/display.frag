@@ -4,23 +4,24 @@
 // pixels `vitrail render --out x.png --exposure EV100` writes (within one 8-bit step: the unorm8
 // conversion of the 8-bit window rounds to nearest, GL 4.5 §2.3.5.2). Its constants are not copied here:
 // gpu/display.cpp inserts tone_map_shader_defines() (VITRAIL_TONE_WHITE, VITRAIL_LUMA) and
-// false_color_shader_defines() (VITRAIL_FALSE_COLOR_MAX_BANDS) after #version.
+// false_color_shader_defines() (VITRAIL_FALSE_COLOR_MAX_BANDS) after #version, and shader_constants()
+// (gpu/shader_defines.h: the uniform locations VITRAIL_LOC_DISPLAY_*).
 // Texel (x, y) of the frame lands on window pixel u_origin + (x, y): both count rows bottom-up, no flip.
 
 layout(binding = 0) uniform sampler2D u_frame;
-layout(location = 0) uniform ivec2 u_origin;  // the viewport's lower-left corner, window pixels
-layout(location = 1) uniform float u_scale;   // 683 lm/W / L_max: radiance → x of the curve
+layout(location = VITRAIL_LOC_DISPLAY_ORIGIN) uniform ivec2 u_origin;  // the viewport's lower-left corner, window pixels
+layout(location = VITRAIL_LOC_DISPLAY_SCALE) uniform float u_scale;   // 683 lm/W / L_max: radiance → x of the curve
 // False colour (core/false_color.h), when u_fc_bands > 0: band b = floor(u_fc_per_decade · (log10 Y −
 // u_fc_log_min)) of the luminance Y = 683 lm/W · (VITRAIL_LUMA · radiance), coloured from u_fc_table,
 // the CPU's 8-bit band colours; black below the scale, white above it.
-layout(location = 2) uniform int u_fc_bands;
-layout(location = 3) uniform float u_fc_log_min;
-layout(location = 4) uniform float u_fc_per_decade;
-layout(location = 5) uniform float u_fc_efficacy;  // 683 lm/W
+layout(location = VITRAIL_LOC_DISPLAY_FC_BANDS) uniform int u_fc_bands;
+layout(location = VITRAIL_LOC_DISPLAY_FC_LOG_MIN) uniform float u_fc_log_min;
+layout(location = VITRAIL_LOC_DISPLAY_FC_PER_DECADE) uniform float u_fc_per_decade;
+layout(location = VITRAIL_LOC_DISPLAY_FC_EFFICACY) uniform float u_fc_efficacy;  // 683 lm/W
 #ifndef VITRAIL_FALSE_COLOR_MAX_BANDS
 #define VITRAIL_FALSE_COLOR_MAX_BANDS 1  // compiled on its own (glslangValidator); gpu/display.cpp injects the size
 #endif
-layout(location = 6) uniform vec3 u_fc_table[VITRAIL_FALSE_COLOR_MAX_BANDS];
+layout(location = VITRAIL_LOC_DISPLAY_FC_TABLE) uniform vec3 u_fc_table[VITRAIL_FALSE_COLOR_MAX_BANDS];
 
 layout(location = 0) out vec4 o_color;
 

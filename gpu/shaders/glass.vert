@@ -1,14 +1,15 @@
 #version 450 core
 // vitrail: the window geometry of core/window_geometry.h (RenderVertex, 36 bytes) through the camera of
-// CameraModel::view_projection(). The C++ side inserts shader_defines() after the #version line (the
-// vertex stage uses none, but both stages of a variant get the same text). docs/rendering.md.
+// CameraModel::view_projection(). The C++ side inserts shader_defines() and shader_constants()
+// (gpu/shader_defines.h) after the #version line (the vertex stage uses only the uniform location, but
+// both stages of a variant get the same text). docs/rendering.md.
 
 layout(location = 0) in vec3 a_position;  // world ENU metres                        (offset 0)
 layout(location = 1) in vec2 a_uv;        // window-local (u, v) metres              (offset 12)
 layout(location = 2) in vec3 a_cap;       // came joint: centre (u, v), radius; 0 = none (offset 20)
 layout(location = 3) in int a_surface;    // pane index, -2 came, -1 enclosure (glVertexAttribIPointer, offset 32)
 
-layout(location = 0) uniform mat4 u_view_projection;
+layout(location = VITRAIL_LOC_GLASS_VIEW_PROJECTION) uniform mat4 u_view_projection;
 
 layout(location = 0) out vec3 v_world;
 layout(location = 1) out vec2 v_uv;

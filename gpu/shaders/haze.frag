@@ -20,9 +20,7 @@ layout(location = 0, index = 0) out vec4 o_inscatter;     // linear sRGB radianc
 layout(location = 0, index = 1) out vec4 o_transmittance;  // e^{−σ_t D} for every channel
 
 const float PI = 3.14159265358979;
-const mat3 XYZ_TO_LINEAR_SRGB = mat3(3.2406, -0.9689, 0.0557,
-                                     -1.5372, 1.8758, -0.2040,
-                                     -0.4986, 0.0415, 1.0570);
+const mat3 XYZ_TO_LINEAR_SRGB = VITRAIL_XYZ_TO_LINEAR_SRGB;  // core kXyzToLinearSrgb (gpu/shader_defines.h)
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -52,6 +50,6 @@ void main() {
   float d = 1.0 + g * g - 2.0 * g * dot(omega, u_sun);
   float phase = (1.0 - g * g) / (4.0 * PI * d * sqrt(d));
   vec3 xyz = sigma_s * phase * ds * sum;
-  o_inscatter = vec4(XYZ_TO_LINEAR_SRGB * xyz, 683.0 * xyz.y);
+  o_inscatter = vec4(XYZ_TO_LINEAR_SRGB * xyz, VITRAIL_EFFICACY * xyz.y);
   o_transmittance = vec4(exp(-sigma_t * distance));
 }

@@ -62,9 +62,7 @@ layout(location = 1) out int o_surface;
 layout(location = 2) out float o_sunlit;  // the share of the sun's disk that reaches p directly
 
 // IEC 61966-2-1 XYZ -> linear sRGB, as glass.frag.
-const mat3 XYZ_TO_LINEAR_SRGB = mat3(3.2406, -0.9689, 0.0557,
-                                     -1.5372, 1.8758, -0.2040,
-                                     -0.4986, 0.0415, 1.0570);
+const mat3 XYZ_TO_LINEAR_SRGB = VITRAIL_XYZ_TO_LINEAR_SRGB;  // core kXyzToLinearSrgb (gpu/shader_defines.h)
 
 int pane_at(int w, vec2 uv) {
   WindowData d = windows[w];
@@ -183,7 +181,7 @@ void main() {
   }
 #endif
   vec3 xyz = v_reflectance / PI * e;
-  o_color = vec4(XYZ_TO_LINEAR_SRGB * xyz, 683.0 * xyz.y);
+  o_color = vec4(XYZ_TO_LINEAR_SRGB * xyz, VITRAIL_EFFICACY * xyz.y);
   o_surface = v_surface;
   o_sunlit = sunlit;
 }

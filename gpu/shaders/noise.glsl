@@ -3,7 +3,7 @@
 // (exact in float), quintic fade. No #version line: the C++ side inserts this file after the #version
 // line and the feature #defines of glass.frag (docs/rendering.md, "Shader sources").
 
-const float RIPPLE_OCTAVE = 4.0;  // core: kRippleOctave
+// The ripple octave is VITRAIL_RIPPLE_OCTAVE (core kRippleOctave, gpu/shader_defines.h).
 
 uint noise_hash(uint x) {
   x ^= x >> 16;

@@ -77,10 +77,8 @@ class RawEmbree {
       // The pass's work, in its order: every pane's ground points toward the sun (the ground light's
       // sunlit share), then, for a pane facing the sun, per sun-disk direction packets of 16 points.
       const auto ground = occ.ground_origins(i);
-      for (std::size_t base = 0; base < ground[0]->size(); base += 16) {
-        pane.push_back(packet(sun, base, ground[0]->size(), [&](std::size_t k) {
-          return glm::dvec3((*ground[0])[k], (*ground[1])[k], (*ground[2])[k]);
-        }));
+      for (std::size_t base = 0; base < ground.size(); base += 16) {
+        pane.push_back(packet(sun, base, ground.size(), [&](std::size_t k) { return glm::dvec3(ground[k]); }));
         pane.back().ground = true;
       }
       const glm::dvec3 n = s.windows[static_cast<std::size_t>(s.panes[i].window)].frame.n;
@@ -214,7 +212,7 @@ int side_by_side() {
     }
     const RawEmbree::Blocked raw_blocked = raw.frame();
     std::uint64_t ground_points = 0;
-    for (std::size_t i = 0; i < s.panes.size(); ++i) ground_points += occ.ground_origins(i)[0]->size();
+    for (std::size_t i = 0; i < s.panes.size(); ++i) ground_points += occ.ground_origins(i).size();
     if (ours_rays != raw.sun_rays() || ours_blocked != raw_blocked.sun || ground_points != raw.ground_rays()) {
       std::printf("the pass (%llu rays, %llu blocked) and the raw loop (%llu rays, %llu blocked) disagree\n",
                   static_cast<unsigned long long>(ours_rays), static_cast<unsigned long long>(ours_blocked),

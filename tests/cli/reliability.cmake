@@ -49,6 +49,18 @@ vitrail_cli_test(cli_render_image_cap ARGS render --cpu --time 2026-06-21T15:00:
 vitrail_cli_test(cli_render_pixel_cap ARGS render --cpu --time 2026-06-21T15:00:00 --width 8192 --height 8192 --out ${REL_OUT}/big.exr RC 2
   STDERR "67108864 pixels is over the limit of 33177600")
 
+# 5.12: the GPU out of memory is the request's size, not a bug: exit 2 with one line. The process's
+# address space is capped (prlimit, 1.2 GB) so that llvmpipe's allocation of a 7680x4320 frame's buffers
+# (885 MiB) fails with GL_OUT_OF_MEMORY. Not under the sanitizers: ASan reserves terabytes of address
+# space up front.
+find_program(PRLIMIT prlimit)
+if(PRLIMIT AND NOT VITRAIL_SANITIZE)
+  add_test(NAME cli_render_gpu_out_of_memory COMMAND ${CMAKE_COMMAND} -DEXE=${PRLIMIT}
+           "-DARGS=--as=1200000000|$<TARGET_FILE:vitrail>|render|${PROJECT_SOURCE_DIR}/tests/scenes/facings.toml|--time|2026-12-16T12:00|--width|7680|--height|4320|--out|${REL_OUT}/oom.png"
+           -DRC=2 "-DSTDERR_REGEX=^vitrail: error: the GPU ran out of memory \\(GL_OUT_OF_MEMORY\\) for the 7680x4320 frame's buffers \\(885 MiB"
+           -DSTDOUT_EMPTY=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+endif()
+
 # 5.14: messages that say what happened.
 vitrail_cli_test(cli_sun_last_day ARGS sun --date +32767-12-31 RC 2 STDERR "the day after \\+32767-12-31 is outside the calendar's years")
 vitrail_cli_test(cli_scene_directory ARGS inspect ${PROJECT_SOURCE_DIR}/tests/scenes RC 2 STDERR "the scene is a directory")

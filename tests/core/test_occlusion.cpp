@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -72,9 +73,38 @@ TEST(Occlusion, NoBuildingIsZeroWork) {
   const Occlusion occ(s);
   EXPECT_FALSE(occ.has_occluders());
   EXPECT_EQ(occ.sky_rays(), 0u);
-  for (const PaneVisibility& p : occ.evaluate(enu_from_az_el(135, 30), nullptr)) {
-    EXPECT_EQ(p.rays, 0u);
-    EXPECT_TRUE(p.sunlit_fraction == 1.0 || p.sunlit_fraction == 0.0);  // lit unless facing away
+  // Each pane is fully lit when its window faces the sun and dark when it faces away, never "0 or 1":
+  // from the south-east both windows face the sun; from the south-west the east window faces away.
+  int lit = 0, dark = 0;
+  for (double azimuth : {135.0, 225.0}) {
+    const Enu e = enu_from_az_el(azimuth, 30);
+    const glm::dvec3 sun{e.east, e.north, e.up};
+    const std::vector<PaneVisibility> v = occ.evaluate(e, nullptr);
+    ASSERT_EQ(v.size(), s.panes.size());
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const glm::dvec3 n = s.windows[static_cast<std::size_t>(s.panes[i].window)].frame.n;
+      const double expected = glm::dot(n, sun) > 0 ? 1.0 : 0.0;
+      EXPECT_EQ(v[i].rays, 0u);
+      EXPECT_EQ(v[i].sunlit_fraction, expected) << s.panes[i].id << " sun azimuth " << azimuth;
+      (expected == 1.0 ? lit : dark) += 1;
+    }
+  }
+  EXPECT_EQ(lit, 2 * 4 + 1);  // the south window's 4 quarries twice, the east pane once
+  EXPECT_EQ(dark, 1);
+}
+
+TEST(Occlusion, IncidenceIsAccurateNearNormalAndBehind) {
+  // core/angles.h angle_between: the sun 1e-7° above due south is 1e-7° off the south window's normal
+  // (acos of the dot product gives 0 there) and 90° off the east one; 1e-7° above due north it is
+  // 180° − 1e-7° behind the south window (acos: ±1e-6°).
+  const Scene s = scene("no_building.toml");
+  const Occlusion occ(s);
+  const std::vector<PaneVisibility> front = occ.evaluate(enu_from_az_el(180, 1e-7), nullptr);
+  const std::vector<PaneVisibility> behind = occ.evaluate(enu_from_az_el(0, 1e-7), nullptr);
+  for (std::size_t i = 0; i < s.panes.size(); ++i) {
+    if (s.windows[static_cast<std::size_t>(s.panes[i].window)].name != "south") continue;
+    EXPECT_NEAR(front[i].incidence_deg, 1e-7, 1e-12) << s.panes[i].id;
+    EXPECT_NEAR(180.0 - behind[i].incidence_deg, 1e-7, 1e-12) << s.panes[i].id;
   }
 }
 

@@ -245,6 +245,24 @@ double lobe_integral(double incidence_deg, double exponent) {
   return sum;
 }
 
+// ∫ over the inside hemisphere of view_factor(full, cos θi, V·L', n, k_d) (V·N') dω (same rule and
+// geometry as lobe_integral).
+double view_factor_integral(double incidence_deg, double exponent, double kd) {
+  double st, ct;
+  Math::sincosd(incidence_deg, st, ct);
+  const int nt = 1500, np = 720;
+  const double dt = std::numbers::pi / 2 / nt, dp = 2 * std::numbers::pi / np;
+  double sum = 0;
+  for (int i = 0; i < nt; ++i) {
+    const double t = (i + 0.5) * dt, sin_t = std::sin(t), cos_t = std::cos(t);
+    for (int j = 0; j < np; ++j) {
+      const double v_dot_l = sin_t * std::cos((j + 0.5) * dp) * st + cos_t * ct;
+      sum += view_factor(OpticsModel::full, ct, std::min(v_dot_l, 1.0), exponent, kd) * cos_t * sin_t * dt * dp;
+    }
+  }
+  return sum;
+}
+
 TEST(Optics, LobeNeverCreatesEnergy) {
   for (double exponent : {0.0, 1.0, 20.0, 200.0}) {
     EXPECT_NEAR(lobe_integral(0, exponent), 1.0, 2e-3) << exponent;  // normalised at normal incidence
@@ -255,9 +273,18 @@ TEST(Optics, LobeNeverCreatesEnergy) {
       previous = integral;
     }
   }
-  // The full model's per-pixel factor: diffuse share + lobe, times N·L, integrates to at most N·L.
-  EXPECT_NEAR(view_factor(OpticsModel::full, 0.5, 1.0, 50, 0.25), 0.5 * (0.25 / std::numbers::pi + 0.75 * 52 / (2 * std::numbers::pi)),
-              1e-15);
+  // The full model's per-pixel factor, diffuse share + lobe times N·L, integrated over the inside
+  // hemisphere against V·N': N·L at normal incidence, less at oblique incidence, at least the diffuse
+  // share k_d N·L; and it rises with N·L (the same view, the sun more head-on).
+  for (double kd : {0.0, 0.25, 1.0}) {
+    EXPECT_NEAR(view_factor_integral(0, 50, kd), 1.0, 2e-3) << kd;
+    for (double deg : {30.0, 60.0}) {
+      const double cos_i = std::cos(deg * std::numbers::pi / 180), integral = view_factor_integral(deg, 50, kd);
+      EXPECT_LE(integral, cos_i * (1 + 2e-3)) << kd << " " << deg;
+      EXPECT_GE(integral, kd * cos_i * (1 - 2e-3)) << kd << " " << deg;
+    }
+  }
+  EXPECT_LT(view_factor(OpticsModel::full, 0.5, 0.9, 50, 0.25), view_factor(OpticsModel::full, 0.6, 0.9, 50, 0.25));
   EXPECT_EQ(view_factor(OpticsModel::full, 0.5, -0.3, 50, 0.0), 0.0);
   EXPECT_EQ(lobe(0.0, 0.0), 0.0);
 }

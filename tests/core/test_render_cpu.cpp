@@ -594,10 +594,11 @@ TEST(RenderCpu, ShaderDefinesFollowTheScene) {
   RenderFeatures f = render_features(s, {});
   EXPECT_FALSE(f.sky);
   EXPECT_FALSE(f.cames);
-  EXPECT_EQ(shader_defines(f), "#define VITRAIL_LOBE 1\n");
-  f = render_features(two_panes(8), {0.1, 0.02, 8});
-  EXPECT_EQ(shader_defines(f), "#define VITRAIL_SKY 1\n#define VITRAIL_CAMES 1\n#define VITRAIL_LOBE 1\n"
-                               "#define VITRAIL_THICKNESS_NOISE 1\n#define VITRAIL_RIPPLE 1\n");
+  EXPECT_TRUE(f.lobe);
+  EXPECT_FALSE(f.thickness_noise || f.ripple || f.streaks || f.seeds || f.paint || f.interior);
+  f = render_features(two_panes(8), {0.1, 0.02, 8});  // the #define lines: tests/gpu/test_shader_defines.cpp
+  EXPECT_TRUE(f.sky && f.cames && f.lobe && f.thickness_noise && f.ripple);
+  EXPECT_FALSE(f.streaks || f.seeds || f.paint || f.interior);
 }
 
 // A pane shading with only the texture fields set (the light is irrelevant to M and f).
@@ -703,9 +704,7 @@ TEST(RenderCpu, GlassTextureComesFromTheGlassUnlessFloatOrTurnedOff) {
   s.fidelity.texture = true;
   const RenderFeatures f = render_features(s, {});
   EXPECT_TRUE(f.thickness_noise && f.ripple && f.streaks && f.seeds);
-  EXPECT_EQ(shader_defines(f), "#define VITRAIL_SKY 1\n#define VITRAIL_CAMES 1\n#define VITRAIL_LOBE 1\n"
-                               "#define VITRAIL_THICKNESS_NOISE 1\n#define VITRAIL_RIPPLE 1\n#define VITRAIL_STREAKS 1\n"
-                               "#define VITRAIL_SEEDS 1\n");
+  EXPECT_TRUE(f.sky && f.cames && f.lobe);
   const SceneOptics optics(s, WavelengthGrid::rgb(), OpticsModel::full);
   const FrameLighting light = frame_lighting(optics, daylight(180, 30), visibility(2, 1, 8000));
   EXPECT_FLOAT_EQ(light.panes[0].noise_frequency, 1000.f / 90.f);  // cobalt-blue.toml: cell_mm = 90

@@ -164,6 +164,21 @@ TEST_F(SceneFiles, MalformedObjNamesFileAndLine) {
   EXPECT_THROW(load_obj(dir_ / "junk.obj", {}), InputError);
 }
 
+TEST_F(SceneFiles, MisspeltKeysAndGlassesGetTheNearestName) {
+  // Issue 15 item 3: one line naming file:line:column, the user's text and the nearest valid name.
+  // Unknown keys are errors (never ignored), in every table.
+  const std::string file = (dir_ / "s.toml").string();
+  const std::string window = "site = \"st-vitus\"\n[[window]]\nname = \"w\"\ncenter = [0, 0, 5]\nfacing_azimuth = 180\n"
+                             "layout = \"grid\"\nwidth = 1\nheight = 1\n";
+  EXPECT_EQ(error_of(window + "glass = \"clear-float\"\n[fidelity]\nshadow_sampels = 64\n"),
+            file + ":11:1: unknown key 'shadow_sampels' in [fidelity] (did you mean 'shadow_samples'?)");
+  EXPECT_EQ(error_of("[sitee]\nlatitude = 50\n"), file + ":1:2: unknown key 'sitee' in the scene (did you mean 'site'?)");
+  EXPECT_EQ(error_of(window + "glass = \"cobalt-blu\"\n"),
+            file + ":9:9: unknown glass 'cobalt-blu' (did you mean 'cobalt-blue'?) (vitrail glass --list)");
+  // Nothing near: no suggestion, still the user's text.
+  EXPECT_EQ(error_of(window + "glass = \"zzzzzzzz\"\n"), file + ":9:9: unknown glass 'zzzzzzzz' (vitrail glass --list)");
+}
+
 TEST_F(SceneFiles, ErrorsNameLineColumnAndField) {
   const std::string window = "[[window]]\nname = \"w\"\ncenter = [0, 0, 5]\nfacing_azimuth = 180\nlayout = \"grid\"\nwidth = 1\nheight = 1\n";
   EXPECT_NE(error_of("site = \"st-vitus\"\n" + window + "glas = \"clear-float\"\n").find("s.toml:9:1: unknown key 'glas' in [[window]] (did you mean 'glass'?)"),

@@ -101,6 +101,7 @@ TEST(Series, OccluderEdgesAreTheOnlyJumps) {
   // ground moving over its ground points) moved its ground light by as much.
   const Scene s = load_scene(data_dir() / "scenes" / "st-vitus.toml");
   const Day d = day_of(s, {2026, 6, 21}, std::chrono::minutes{2});
+  int jumps = 0, sun_edges = 0;  // a day with no jump would check nothing: both must occur
   for (std::size_t pane = 0; pane < s.panes.size(); pane += 7) {
     double largest = 0;
     for (const SeriesFrame& f : d.frames) largest = std::max(largest, f.panes[pane].luminance_cd_m2);
@@ -111,6 +112,8 @@ TEST(Series, OccluderEdgesAreTheOnlyJumps) {
         const bool sun_edge = std::abs(b.sunlit_fraction - a.sunlit_fraction) > 0.05;
         const double ground_jump = std::abs(b.ground_illuminance_lux - a.ground_illuminance_lux);
         const double total_jump = std::abs(b.illuminance_lux - a.illuminance_lux);
+        ++jumps;
+        sun_edges += sun_edge ? 1 : 0;
         EXPECT_TRUE(sun_edge || ground_jump > 0.5 * total_jump)
             << s.panes[pane].id << " at " << format_iso8601(d.t[k], Zone::utc()) << ": sunlit " << a.sunlit_fraction
             << " -> " << b.sunlit_fraction << ", ground " << a.ground_illuminance_lux << " -> " << b.ground_illuminance_lux
@@ -118,6 +121,9 @@ TEST(Series, OccluderEdgesAreTheOnlyJumps) {
       }
     }
   }
+  // St. Vitus shades its windows: the day must have jumps, some of them the sun's shadow edges.
+  EXPECT_GT(jumps, 0);
+  EXPECT_GT(sun_edges, 0) << jumps << " jumps";
 }
 
 }  // namespace

@@ -108,9 +108,7 @@ TEST(Spa, GeocentricIntermediatesOfTableA51) {
   EXPECT_NEAR(g.lambda, 204.0085519281, 1e-9);
   EXPECT_NEAR(g.alpha, 202.22741, 1e-5);
   EXPECT_NEAR(g.delta, -9.31434, 1e-5);
-  EXPECT_NEAR(spa::limit_degrees(280.4664567 + 360007.6982779 * g.jme + 0.03032028 * g.jme * g.jme +
-                                 std::pow(g.jme, 3) / 49931 - std::pow(g.jme, 4) / 15300 - std::pow(g.jme, 5) / 2e6),
-              205.8971722516, 1e-9);  // M of eq. A2
+  EXPECT_NEAR(spa::sun_mean_longitude(g.jme), 205.8971722516, 1e-9);  // M of eq. A2, the one equation_of_time() uses
   // E, minutes. Eq. A1 with the table's own M, α, Δψ, ε gives 14.641511; the table prints 14.641503
   // (a 2e-6° difference in α would explain it): agreement to 1e-5 min = 0.6 ms of time.
   EXPECT_NEAR(spa::equation_of_time(g), 14.641503, 1e-5);

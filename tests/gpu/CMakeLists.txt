@@ -8,6 +8,7 @@ add_executable(test_gpu
   test_render.cpp
   test_display.cpp
   test_interior_gpu.cpp
+  test_shader_defines.cpp
 )
 target_link_libraries(test_gpu PRIVATE vitrail_gpu vitrail_image_io vitrail_test_support OpenEXR::OpenEXR GTest::gtest_main
                       vitrail_options)
@@ -41,9 +42,15 @@ file(GLOB shader_stages CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/gpu/shaders/*.vert
      ${PROJECT_SOURCE_DIR}/gpu/shaders/*.frag
      ${PROJECT_SOURCE_DIR}/gpu/shaders/*.comp)
+# Each stage is validated as the C++ side assembles it, after gpu::shader_constants() (the constants and
+# uniform locations the GLSL takes from C++ instead of copying them), which shader_prelude prints.
+add_executable(vitrail_shader_prelude shader_prelude.cpp)
+target_link_libraries(vitrail_shader_prelude PRIVATE vitrail_gpu vitrail_options)
 foreach(file IN LISTS shader_stages)
   get_filename_component(name ${file} NAME)
-  add_test(NAME glslang.${name} COMMAND ${GLSLANG_VALIDATOR} ${file})
+  add_test(NAME glslang.${name}
+           COMMAND ${CMAKE_COMMAND} -DVALIDATOR=${GLSLANG_VALIDATOR} -DPRELUDE=$<TARGET_FILE:vitrail_shader_prelude>
+                   -DSHADER=${file} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/glslang -P ${CMAKE_CURRENT_SOURCE_DIR}/glslang_check.cmake)
 endforeach()
 add_test(NAME glslang.rejects_broken_shader COMMAND ${GLSLANG_VALIDATOR} ${CMAKE_CURRENT_SOURCE_DIR}/broken.frag)
 set_tests_properties(glslang.rejects_broken_shader PROPERTIES WILL_FAIL TRUE)

@@ -99,7 +99,8 @@ TEST_F(DisplayPass, ShowsWhatThePngWriterWritesWithinOneStep) {
   std::size_t off_by_one = 0, lit = 0;
   for (std::size_t i = 0; i < colours.size(); ++i) {
     // The PNG path: app/image_io's frame_image multiplies the radiance by 683 in float.
-    const Rgb photometric{683.0f * texels[4 * i], 683.0f * texels[4 * i + 1], 683.0f * texels[4 * i + 2]};
+    const float k = static_cast<float>(kMaxLuminousEfficacy);
+    const Rgb photometric{k * texels[4 * i], k * texels[4 * i + 1], k * texels[4 * i + 2]};
     const auto cpu = display_rgb8(photometric, l_max);
     for (int c = 0; c < 3; ++c) {
       const int d = std::abs(int(shown[4 * i + c]) - int(cpu[c]));

@@ -11,6 +11,7 @@
 #include "core/data_path.h"
 #include "core/frame.h"
 #include "core/render_cpu.h"
+#include "core/spectrum.h"
 #include "core/text.h"
 #include "gpu/context.h"
 #include "gpu/renderer.h"
@@ -24,11 +25,12 @@ struct Golden {
   const char* local_time;
   OpticsModel optics;
   std::optional<int> samples;
+  const char* view = "default";  ///< render --view (the scene's [camera] by default)
 };
 
 TEST(Golden, FramesMatchTheirGoldenFiles) {
   const Golden cases[] = {
-      {"chartres-2026-06-21T10.exr", "chartres", "2026-06-21T10:00:00", OpticsModel::full, std::nullopt},
+      {"chartres-2026-06-21T10.exr", "chartres", "2026-06-21T10:00:00", OpticsModel::full, std::nullopt, "west"},
       {"sainte-chapelle-2026-12-21T12-paper-rgb.exr", "sainte-chapelle", "2026-12-21T12:00:00", OpticsModel::paper, 0},
   };
   const GlContext context = GlContext::headless();
@@ -36,6 +38,7 @@ TEST(Golden, FramesMatchTheirGoldenFiles) {
     const app::FrameImage golden = app::read_exr(std::filesystem::path(VITRAIL_TESTS_DIR) / "golden" / g.file);
     Scene scene = load_scene(data_dir() / "scenes" / (std::string(g.scene) + ".toml"));
     scene.interior.reset();  // as `render --no-interior` (regenerate.sh): no room light on the lead either
+    scene.camera = view_camera(scene, g.view);
     FrameOptions o;
     o.optics = g.optics;
     o.spectral_samples = g.samples;
@@ -62,7 +65,7 @@ TEST(Golden, FramesMatchTheirGoldenFiles) {
       lit += golden.rgb[3 * i + 1] > 0 ? 1 : 0;
       for (int k = 0; k < 3; ++k) {
         const std::size_t j = 3 * i + static_cast<std::size_t>(k);
-        ASSERT_LE(std::abs(683.0 * now.rgb[j] - golden.rgb[j]), 1e-3 * scale + 1e-30) << g.file << " pixel " << i;
+        ASSERT_LE(std::abs(kMaxLuminousEfficacy * now.rgb[j] - golden.rgb[j]), 1e-3 * scale + 1e-30) << g.file << " pixel " << i;
       }
     }
     EXPECT_GT(compared, golden.rgb.size() / 3 / 2) << g.file;

@@ -90,23 +90,34 @@ void check(const Scene& scene_in, const FrameOptions& options, const std::vector
            bool expect_light = true) {
   const Scene scene = facing_its_largest_window(scene_in);
   const FramePipeline pipeline(scene, options);
-  RenderFeatures features = pipeline.features();
-  features.interior = false;  // the windows alone: the interior is held to its reference in test_interior
+  RenderFeatures painted = pipeline.features();
+  painted.interior = false;  // the windows alone: the interior is held to its reference in test_interior
+  // Unpainted at the strict tolerances, then with the windows' paint layers (when the scene has them) at
+  // the looser ones of docs/rendering.md "Paint": a trace line's edge spans one texel, and the GPU's
+  // float uv (~1e-7 of the window's size, 1e-4 of a 5 mm texel on a 7 m window) moves it by enough to
+  // change exp(−c τ_g), τ_g ≈ 7, by ~1e-3.
+  std::vector<RenderFeatures> variants = {painted};
+  variants[0].paint = false;
+  if (painted.paint) variants.push_back(painted);
+  for (const RenderFeatures& features : variants) {
+  const double pixel_tol = features.paint ? 3e-3 : 1e-3, pane_tol = features.paint ? 5e-4 : 1e-4;
   Renderer renderer(scene, features, kWidth, kHeight);
   for (Instant t : instants) {
     const Frame frame = pipeline.at(t);
     const RenderedFrame cpu = render_cpu(scene, renderer.camera(), frame.lighting, features);
     const RenderedFrame gpu = renderer.render(frame.lighting);
     const Comparison c = compare(cpu, gpu, scene.panes.size());
-    const std::string where = what + " at " + format_iso8601(t, Zone::utc());
+    const std::string where = what + " at " + format_iso8601(t, Zone::utc()) + (features.paint ? " painted" : "");
+    if (features.paint) std::printf("%s: worst pixel %.2e, worst pane %.2e\n", where.c_str(), c.worst_pixel, c.worst_pane);
     EXPECT_GT(c.compared, static_cast<std::size_t>(kWidth * kHeight / 4)) << where;
     EXPECT_EQ(c.surface_mismatches, 0u) << where;
-    EXPECT_LE(c.worst_pixel, 1e-3) << where;
-    EXPECT_LE(c.worst_pane, 1e-4) << where;
+    EXPECT_LE(c.worst_pixel, pixel_tol) << where;
+    EXPECT_LE(c.worst_pane, pane_tol) << where;
     if (expect_light) {
       EXPECT_GT(c.lit, 200u) << where;  // the comparison must see lit glass, not only the dark interior
       EXPECT_GT(c.panes_compared, 3u) << where;
     }
+  }
   }
 }
 
@@ -226,6 +237,54 @@ TEST_F(GpuVsCpu, LeadCoverageAndGlassTextureNearAndFar) {
     if (distance < 1) {
       EXPECT_GT(lead, 200u) << where;  // the cames 2.5 pixels wide
     }
+    const Comparison c = compare(cpu, gpu, s.panes.size());
+    EXPECT_LE(c.worst_pixel, 1e-3) << where;
+    EXPECT_LE(c.worst_pane, 1e-4) << where;
+  }
+}
+
+// A paint layer over the lead scene: trace lines (c = 1) on a matt gradient, and a silver-stained band,
+// at 2 mm texels; near (texels several pixels wide) and far (the pyramid filters them): GPU = CPU.
+std::shared_ptr<const PaintSource> test_paint_layer() {
+  const int w = 1000, h = 1000;
+  std::vector<double> c(static_cast<std::size_t>(w) * h), st(c.size());
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t k = static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x);
+      c[k] = (x % 97 < 3 || (x + 2 * y) % 151 < 4) ? 1.0 : 0.4 * x / w;  // lines on a matt ramp
+      st[k] = y > 600 && y < 800 ? 0.9 : 0.0;                        // a stained band
+    }
+  return std::make_shared<const PaintSource>(make_paint_layer(w, h, c, st, {-1, -1}, {1, 1}));
+}
+
+TEST_F(GpuVsCpu, PaintNearAndFar) {
+  for (const auto& [distance, fov] : {std::pair{0.8, 40.0}, {6.0, 40.0}, {60.0, 3.0}}) {
+    Scene s = lead_scene(distance, fov, "cobalt-blue");
+    s.windows[0].paint = test_paint_layer();
+    const FramePipeline pipeline(s, {});
+    const RenderFeatures features = pipeline.features();
+    ASSERT_TRUE(features.paint);
+    Renderer renderer(s, features, kWidth, kHeight);
+    Frame frame = pipeline.at(parse_iso8601("2026-06-21T12:00:00", Zone::utc()));
+    frame.lighting.lead = {0.5, 0.52, 0.55};
+    const RenderedFrame cpu = render_cpu(s, renderer.camera(), frame.lighting, features);
+    const RenderedFrame gpu = renderer.render(frame.lighting);
+    // The paint must show: the same frame unpainted is brighter on average.
+    RenderFeatures bare = features;
+    bare.paint = false;
+    const RenderedFrame plain = render_cpu(s, renderer.camera(), frame.lighting, bare);
+    double painted_sum = 0, plain_sum = 0;
+    for (std::size_t k = 0; k < cpu.luminance.size(); ++k) {
+      painted_sum += cpu.luminance[k];
+      plain_sum += plain.luminance[k];
+    }
+    std::size_t compared = 0;
+    const double worst = worst_everywhere(cpu, gpu, compared);
+    const std::string where = "distance " + std::to_string(distance);
+    std::printf("paint at %.1f m: %zu compared, worst %.2e, painted/plain %.3f\n", distance, compared, worst, painted_sum / plain_sum);
+    EXPECT_GT(compared, static_cast<std::size_t>(kWidth * kHeight / 8)) << where;
+    EXPECT_LE(worst, 1e-3) << where;
+    EXPECT_LT(painted_sum, 0.95 * plain_sum) << where;
     const Comparison c = compare(cpu, gpu, s.panes.size());
     EXPECT_LE(c.worst_pixel, 1e-3) << where;
     EXPECT_LE(c.worst_pane, 1e-4) << where;

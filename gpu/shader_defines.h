@@ -1,0 +1,47 @@
+#pragma once
+// The #define lines the C++ side inserts after a shader's #version line (gl.h shader_with_prelude()):
+// the glass variant's feature switches, and every constant the GLSL shares with core — numbers and
+// uniform locations — written from the C++ constants, so that no shader holds a copy
+// (docs/rendering.md, "Shader sources"). OpenGL's business, so here in gpu rather than in core.
+#include <string>
+
+#include "core/pane_lighting.h"
+
+namespace vitrail::gpu {
+
+/// "#define VITRAIL_SKY 1\n..." for the features that are on (core RenderFeatures), one line each.
+std::string shader_defines(const RenderFeatures& features);
+
+/// Uniform locations of the glass program; the GLSL reads them as VITRAIL_LOC_GLASS_<NAME>.
+namespace glass_uniform {
+inline constexpr int kViewProjection = 0;  ///< glass.vert u_view_projection (mat4)
+inline constexpr int kCamera = 1;          ///< glass.frag u_camera (vec3, eye position)
+inline constexpr int kLprime = 2;          ///< u_lprime (vec3, FrameLighting::lprime)
+inline constexpr int kLead = 3;            ///< u_lead (vec3, FrameLighting::lead)
+inline constexpr int kStepX = 4;           ///< u_step_x (vec3, PixelSteps::x)
+inline constexpr int kStepY = 5;           ///< u_step_y (vec3, PixelSteps::y)
+inline constexpr int kForward = 6;         ///< u_forward (vec3, CameraModel::forward)
+}  // namespace glass_uniform
+
+/// Uniform locations of the display program (display.frag): VITRAIL_LOC_DISPLAY_<NAME>.
+namespace display_uniform {
+inline constexpr int kOrigin = 0;        ///< u_origin (ivec2)
+inline constexpr int kScale = 1;         ///< u_scale (float, K_cd / L_max)
+inline constexpr int kFcBands = 2;       ///< u_fc_bands (int, 0: no false colour)
+inline constexpr int kFcLogMin = 3;      ///< u_fc_log_min (float)
+inline constexpr int kFcPerDecade = 4;   ///< u_fc_per_decade (float)
+inline constexpr int kFcEfficacy = 5;    ///< u_fc_efficacy (float, K_cd)
+inline constexpr int kFcTable = 6;       ///< u_fc_table[VITRAIL_FALSE_COLOR_MAX_BANDS] (vec3)
+}  // namespace display_uniform
+
+/// The constants every vitrail shader may use, one #define a line:
+///   VITRAIL_EFFICACY            kMaxLuminousEfficacy (683 lm/W, core/spectrum.h)
+///   VITRAIL_XYZ_TO_LINEAR_SRGB  kXyzToLinearSrgb as a GLSL mat3 (column-major)
+///   VITRAIL_LOBE_SERIES_LIMIT   kLobeSeriesLimit (core/pane_lighting.h lobe_power)
+///   VITRAIL_RIPPLE_OCTAVE       kRippleOctave
+///   VITRAIL_LEAD_PROFILE_DEPTH, VITRAIL_STREAK_STREAM, VITRAIL_SEED_STREAM (core/pane_lighting.h)
+///   VITRAIL_LOC_GLASS_*, VITRAIL_LOC_DISPLAY_*  the uniform locations above
+/// Floats are written with 9 significant digits (exact for a float) and always as float literals.
+std::string shader_constants();
+
+}  // namespace vitrail::gpu
