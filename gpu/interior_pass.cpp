@@ -44,7 +44,8 @@ Program interior_program(bool sun_down) {
   char defines[240];
   std::snprintf(defines, sizeof defines, "#define SUN_TAN_RADIUS %.9g\n#define MAX_SUN_SAMPLES %d\n#define MAX_WINDOWS %d\n#line 2\n",
                 std::tan(kSunRadiusDeg * 3.14159265358979323846 / 180.0), kMaxSunSamples, kMaxWindows);
-  const Shader vert(GL_VERTEX_SHADER, shader_with_prelude(shaders::shader_source("interior.vert"), defines), "interior.vert");
+  const Shader vert(GL_VERTEX_SHADER, shader_with_prelude(shaders::shader_source("interior.vert"), shader_constants() + defines),
+                    "interior.vert");
   const Shader frag(GL_FRAGMENT_SHADER,
                     shader_with_prelude(shaders::shader_source("interior.frag"),
                                         (sun_down ? std::string("#define VITRAIL_SUN_DOWN 1\n") : std::string()) +
@@ -190,11 +191,11 @@ void InteriorPass::draw_beam_map() {
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   beammap_->use();
-  glUniformMatrix4fv(0, 1, GL_FALSE, glm::value_ptr(sun_clip_));
-  glUniform3f(1, static_cast<float>(sun_.x), static_cast<float>(sun_.y), static_cast<float>(sun_.z));
-  glUniformMatrix4fv(2, 1, GL_FALSE, glm::value_ptr(sun_lookup_));
-  glUniform1f(3, static_cast<float>(texel_m_));
-  glUniform1f(4, static_cast<float>(depth_m_));
+  glUniformMatrix4fv(beammap_uniform::kSunViewProjection, 1, GL_FALSE, glm::value_ptr(sun_clip_));
+  glUniform3f(beammap_uniform::kSun, static_cast<float>(sun_.x), static_cast<float>(sun_.y), static_cast<float>(sun_.z));
+  glUniformMatrix4fv(beammap_uniform::kSunMatrix, 1, GL_FALSE, glm::value_ptr(sun_lookup_));
+  glUniform1f(beammap_uniform::kTexelM, static_cast<float>(texel_m_));
+  glUniform1f(beammap_uniform::kDepthM, static_cast<float>(depth_m_));
   glBindTextureUnit(1, building_map_.texture());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, beams_.id());
   pane_vao_.bind();
@@ -214,16 +215,16 @@ void InteriorPass::draw_haze(const Framebuffer& frame, const glm::dmat4& view_pr
   glBlendFunc(GL_ONE, GL_SRC1_COLOR);  // frame · e^{−σ_t D} + in-scattered light
   haze_->use();
   const glm::mat4 inverse(glm::inverse(view_projection));
-  glUniformMatrix4fv(0, 1, GL_FALSE, glm::value_ptr(inverse));
-  glUniform3f(1, static_cast<float>(camera.x), static_cast<float>(camera.y), static_cast<float>(camera.z));
-  glUniform3f(2, static_cast<float>(sun_.x), static_cast<float>(sun_.y), static_cast<float>(sun_.z));
-  glUniformMatrix4fv(3, 1, GL_FALSE, glm::value_ptr(sun_lookup_));
-  glUniform1f(4, static_cast<float>(texel_m_));
-  glUniform1f(5, static_cast<float>(depth_m_));
+  glUniformMatrix4fv(haze_uniform::kInverseViewProjection, 1, GL_FALSE, glm::value_ptr(inverse));
+  glUniform3f(haze_uniform::kCamera, static_cast<float>(camera.x), static_cast<float>(camera.y), static_cast<float>(camera.z));
+  glUniform3f(haze_uniform::kSun, static_cast<float>(sun_.x), static_cast<float>(sun_.y), static_cast<float>(sun_.z));
+  glUniformMatrix4fv(haze_uniform::kSunMatrix, 1, GL_FALSE, glm::value_ptr(sun_lookup_));
+  glUniform1f(haze_uniform::kTexelM, static_cast<float>(texel_m_));
+  glUniform1f(haze_uniform::kDepthM, static_cast<float>(depth_m_));
   const Haze& h = options_.haze;
-  glUniform3f(6, static_cast<float>(h.scattering_per_m), static_cast<float>(h.extinction_per_m()), static_cast<float>(h.g));
-  glUniform1i(7, options_.haze_steps);
-  glUniform2f(8, static_cast<float>(frame.width()), static_cast<float>(frame.height()));
+  glUniform3f(haze_uniform::kHaze, static_cast<float>(h.scattering_per_m), static_cast<float>(h.extinction_per_m()), static_cast<float>(h.g));
+  glUniform1i(haze_uniform::kSteps, options_.haze_steps);
+  glUniform2f(haze_uniform::kSize, static_cast<float>(frame.width()), static_cast<float>(frame.height()));
   glBindTextureUnit(0, interior_map_.texture());
   glBindTextureUnit(2, frame.depth_texture());
   glBindTextureUnit(3, beam_map_->texture());
@@ -272,7 +273,7 @@ void InteriorPass::draw_sun_maps() {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   sunmap_.use();
-  glUniformMatrix4fv(0, 1, GL_FALSE, glm::value_ptr(sun_clip_));
+  glUniformMatrix4fv(sunmap_uniform::kSunViewProjection, 1, GL_FALSE, glm::value_ptr(sun_clip_));
   interior_map_.begin();
   vao_.bind();
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(geometry_.indices.size()), GL_UNSIGNED_INT, nullptr);
@@ -292,8 +293,8 @@ void InteriorPass::draw(const glm::mat4& view_projection) const {
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_POLYGON_OFFSET_FILL);
   // Depth first (position only), so the lighting below runs once per pixel, not once per layer.
-  sunmap_.use();
-  glUniformMatrix4fv(0, 1, GL_FALSE, glm::value_ptr(view_projection));
+  sunmap_.use();  // its one uniform is the clip transform: here the camera's
+  glUniformMatrix4fv(sunmap_uniform::kSunViewProjection, 1, GL_FALSE, glm::value_ptr(view_projection));
   glColorMaski(0, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glColorMaski(2, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
@@ -306,19 +307,20 @@ void InteriorPass::draw(const glm::mat4& view_projection) const {
   glDepthMask(GL_FALSE);
   const Program& program = sun_up_ ? program_ : sun_down_;
   program.use();
-  glUniformMatrix4fv(0, 1, GL_FALSE, glm::value_ptr(view_projection));
-  glUniform1i(30, static_cast<GLint>(facing_.size()));
-  if (!facing_.empty()) glUniform1iv(31, static_cast<GLsizei>(facing_.size()), facing_.data());
-  glUniform1i(1, static_cast<GLint>(windows_.size()));
-  glUniform3f(2, static_cast<float>(sun_.x), static_cast<float>(sun_.y), static_cast<float>(sun_.z));
-  glUniform1i(3, sun_up_ ? static_cast<GLint>(sun_dirs_.size()) : 0);
-  glUniform3fv(4, 1, glm::value_ptr(ambient_));
-  glUniformMatrix4fv(5, 1, GL_FALSE, glm::value_ptr(sun_lookup_));
-  glUniform1f(6, static_cast<float>(texel_m_));
-  glUniform1f(7, static_cast<float>(depth_m_));
-  glUniform1f(8, static_cast<float>(atlas_.cell_m));
-  glUniform1i(9, options_.pcf_taps);
-  if (!sun_dirs_.empty()) glUniform3fv(10, static_cast<GLsizei>(sun_dirs_.size()), glm::value_ptr(sun_dirs_.front()));
+  glUniformMatrix4fv(interior_uniform::kViewProjection, 1, GL_FALSE, glm::value_ptr(view_projection));
+  glUniform1i(interior_uniform::kFacingCount, static_cast<GLint>(facing_.size()));
+  if (!facing_.empty()) glUniform1iv(interior_uniform::kFacing, static_cast<GLsizei>(facing_.size()), facing_.data());
+  glUniform1i(interior_uniform::kWindowCount, static_cast<GLint>(windows_.size()));
+  glUniform3f(interior_uniform::kSun, static_cast<float>(sun_.x), static_cast<float>(sun_.y), static_cast<float>(sun_.z));
+  glUniform1i(interior_uniform::kSunSampleCount, sun_up_ ? static_cast<GLint>(sun_dirs_.size()) : 0);
+  glUniform3fv(interior_uniform::kAmbient, 1, glm::value_ptr(ambient_));
+  glUniformMatrix4fv(interior_uniform::kSunMatrix, 1, GL_FALSE, glm::value_ptr(sun_lookup_));
+  glUniform1f(interior_uniform::kTexelM, static_cast<float>(texel_m_));
+  glUniform1f(interior_uniform::kDepthM, static_cast<float>(depth_m_));
+  glUniform1f(interior_uniform::kAtlasCellM, static_cast<float>(atlas_.cell_m));
+  glUniform1i(interior_uniform::kPcfTaps, options_.pcf_taps);
+  if (!sun_dirs_.empty())
+    glUniform3fv(interior_uniform::kSunDirs, static_cast<GLsizei>(sun_dirs_.size()), glm::value_ptr(sun_dirs_.front()));
   glBindTextureUnit(0, interior_map_.texture());
   glBindTextureUnit(1, building_map_.texture());
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, windows_buffer_.id());

@@ -125,10 +125,10 @@ void Renderer::draw_passthrough() {
   framebuffer_.clear();
   baseline_.use();
   const glm::mat4 vp = camera_.view_projection();
-  glUniformMatrix4fv(3, 1, GL_FALSE, glm::value_ptr(vp));
-  glUniform4f(0, 0.5f, 0.5f, 0.5f, 1.0f);  // passthrough.frag: u_color, u_pane, u_sunlit
-  glUniform1i(1, 0);
-  glUniform1f(2, 1.0f);
+  glUniformMatrix4fv(baseline_uniform::kViewProjection, 1, GL_FALSE, glm::value_ptr(vp));
+  glUniform4f(passthrough_uniform::kColor, 0.5f, 0.5f, 0.5f, 1.0f);
+  glUniform1i(passthrough_uniform::kPane, 0);
+  glUniform1f(passthrough_uniform::kSunlit, 1.0f);
   draw_geometry();
 }
 

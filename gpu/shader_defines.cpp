@@ -63,6 +63,38 @@ std::string shader_constants() {
   location("VITRAIL_LOC_DISPLAY_FC_PER_DECADE", display_uniform::kFcPerDecade);
   location("VITRAIL_LOC_DISPLAY_FC_EFFICACY", display_uniform::kFcEfficacy);
   location("VITRAIL_LOC_DISPLAY_FC_TABLE", display_uniform::kFcTable);
+  location("VITRAIL_LOC_INTERIOR_VIEW_PROJECTION", interior_uniform::kViewProjection);
+  location("VITRAIL_LOC_INTERIOR_WINDOW_COUNT", interior_uniform::kWindowCount);
+  location("VITRAIL_LOC_INTERIOR_SUN", interior_uniform::kSun);
+  location("VITRAIL_LOC_INTERIOR_SUN_SAMPLE_COUNT", interior_uniform::kSunSampleCount);
+  location("VITRAIL_LOC_INTERIOR_AMBIENT", interior_uniform::kAmbient);
+  location("VITRAIL_LOC_INTERIOR_SUN_MATRIX", interior_uniform::kSunMatrix);
+  location("VITRAIL_LOC_INTERIOR_TEXEL_M", interior_uniform::kTexelM);
+  location("VITRAIL_LOC_INTERIOR_DEPTH_M", interior_uniform::kDepthM);
+  location("VITRAIL_LOC_INTERIOR_ATLAS_CELL_M", interior_uniform::kAtlasCellM);
+  location("VITRAIL_LOC_INTERIOR_PCF_TAPS", interior_uniform::kPcfTaps);
+  location("VITRAIL_LOC_INTERIOR_SUN_DIRS", interior_uniform::kSunDirs);
+  location("VITRAIL_LOC_INTERIOR_FACING_COUNT", interior_uniform::kFacingCount);
+  location("VITRAIL_LOC_INTERIOR_FACING", interior_uniform::kFacing);
+  location("VITRAIL_LOC_HAZE_INVERSE_VIEW_PROJECTION", haze_uniform::kInverseViewProjection);
+  location("VITRAIL_LOC_HAZE_CAMERA", haze_uniform::kCamera);
+  location("VITRAIL_LOC_HAZE_SUN", haze_uniform::kSun);
+  location("VITRAIL_LOC_HAZE_SUN_MATRIX", haze_uniform::kSunMatrix);
+  location("VITRAIL_LOC_HAZE_TEXEL_M", haze_uniform::kTexelM);
+  location("VITRAIL_LOC_HAZE_DEPTH_M", haze_uniform::kDepthM);
+  location("VITRAIL_LOC_HAZE_HAZE", haze_uniform::kHaze);
+  location("VITRAIL_LOC_HAZE_STEPS", haze_uniform::kSteps);
+  location("VITRAIL_LOC_HAZE_SIZE", haze_uniform::kSize);
+  location("VITRAIL_LOC_BEAMMAP_SUN_VIEW_PROJECTION", beammap_uniform::kSunViewProjection);
+  location("VITRAIL_LOC_BEAMMAP_SUN", beammap_uniform::kSun);
+  location("VITRAIL_LOC_BEAMMAP_SUN_MATRIX", beammap_uniform::kSunMatrix);
+  location("VITRAIL_LOC_BEAMMAP_TEXEL_M", beammap_uniform::kTexelM);
+  location("VITRAIL_LOC_BEAMMAP_DEPTH_M", beammap_uniform::kDepthM);
+  location("VITRAIL_LOC_PASSTHROUGH_COLOR", passthrough_uniform::kColor);
+  location("VITRAIL_LOC_PASSTHROUGH_PANE", passthrough_uniform::kPane);
+  location("VITRAIL_LOC_PASSTHROUGH_SUNLIT", passthrough_uniform::kSunlit);
+  location("VITRAIL_LOC_BASELINE_VIEW_PROJECTION", baseline_uniform::kViewProjection);
+  location("VITRAIL_LOC_SUNMAP_SUN_VIEW_PROJECTION", sunmap_uniform::kSunViewProjection);
   return s;
 }
 

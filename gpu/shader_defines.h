@@ -34,13 +34,70 @@ inline constexpr int kFcEfficacy = 5;    ///< u_fc_efficacy (float, K_cd)
 inline constexpr int kFcTable = 6;       ///< u_fc_table[VITRAIL_FALSE_COLOR_MAX_BANDS] (vec3)
 }  // namespace display_uniform
 
+/// Uniform locations of the interior program (interior.vert, interior.frag): VITRAIL_LOC_INTERIOR_<NAME>.
+namespace interior_uniform {
+inline constexpr int kViewProjection = 0;  ///< u_view_projection (mat4)
+inline constexpr int kWindowCount = 1;  ///< u_window_count (int)
+inline constexpr int kSun = 2;  ///< u_sun (vec3)
+inline constexpr int kSunSampleCount = 3;  ///< u_sun_sample_count (int)
+inline constexpr int kAmbient = 4;  ///< u_ambient (vec3)
+inline constexpr int kSunMatrix = 5;  ///< u_sun_matrix (mat4)
+inline constexpr int kTexelM = 6;  ///< u_texel_m (float)
+inline constexpr int kDepthM = 7;  ///< u_depth_m (float)
+inline constexpr int kAtlasCellM = 8;  ///< u_atlas_cell_m (float)
+inline constexpr int kPcfTaps = 9;  ///< u_pcf_taps (int)
+inline constexpr int kSunDirs = 10;  ///< u_sun_dirs (vec3)
+inline constexpr int kFacingCount = 30;  ///< u_facing_count (int)
+inline constexpr int kFacing = 31;  ///< u_facing (int)
+}  // namespace interior_uniform
+
+/// Uniform locations of the haze program (haze.frag): VITRAIL_LOC_HAZE_<NAME>.
+namespace haze_uniform {
+inline constexpr int kInverseViewProjection = 0;  ///< u_inverse_view_projection (mat4)
+inline constexpr int kCamera = 1;  ///< u_camera (vec3)
+inline constexpr int kSun = 2;  ///< u_sun (vec3)
+inline constexpr int kSunMatrix = 3;  ///< u_sun_matrix (mat4)
+inline constexpr int kTexelM = 4;  ///< u_texel_m (float)
+inline constexpr int kDepthM = 5;  ///< u_depth_m (float)
+inline constexpr int kHaze = 6;  ///< u_haze (vec3)
+inline constexpr int kSteps = 7;  ///< u_steps (int)
+inline constexpr int kSize = 8;  ///< u_size (vec2)
+}  // namespace haze_uniform
+
+/// Uniform locations of the beammap program (beammap.vert, beammap.frag): VITRAIL_LOC_BEAMMAP_<NAME>.
+namespace beammap_uniform {
+inline constexpr int kSunViewProjection = 0;  ///< u_sun_view_projection (mat4)
+inline constexpr int kSun = 1;  ///< u_sun (vec3)
+inline constexpr int kSunMatrix = 2;  ///< u_sun_matrix (mat4)
+inline constexpr int kTexelM = 3;  ///< u_texel_m (float)
+inline constexpr int kDepthM = 4;  ///< u_depth_m (float)
+}  // namespace beammap_uniform
+
+/// Uniform locations of the passthrough program (passthrough.frag): VITRAIL_LOC_PASSTHROUGH_<NAME>.
+namespace passthrough_uniform {
+inline constexpr int kColor = 0;  ///< u_color (vec4)
+inline constexpr int kPane = 1;  ///< u_pane (int)
+inline constexpr int kSunlit = 2;  ///< u_sunlit (float)
+}  // namespace passthrough_uniform
+
+/// Uniform locations of the baseline program (baseline.vert): VITRAIL_LOC_BASELINE_<NAME>.
+namespace baseline_uniform {
+inline constexpr int kViewProjection = 3;  ///< u_view_projection (mat4)
+}  // namespace baseline_uniform
+
+/// Uniform locations of the sunmap program (sunmap.vert): VITRAIL_LOC_SUNMAP_<NAME>.
+namespace sunmap_uniform {
+inline constexpr int kSunViewProjection = 0;  ///< u_sun_view_projection (mat4)
+}  // namespace sunmap_uniform
+
 /// The constants every vitrail shader may use, one #define a line:
 ///   VITRAIL_EFFICACY            kMaxLuminousEfficacy (683 lm/W, core/spectrum.h)
 ///   VITRAIL_XYZ_TO_LINEAR_SRGB  kXyzToLinearSrgb as a GLSL mat3 (column-major)
 ///   VITRAIL_LOBE_SERIES_LIMIT   kLobeSeriesLimit (core/pane_lighting.h lobe_power)
 ///   VITRAIL_RIPPLE_OCTAVE       kRippleOctave
 ///   VITRAIL_LEAD_PROFILE_DEPTH, VITRAIL_STREAK_STREAM, VITRAIL_SEED_STREAM (core/pane_lighting.h)
-///   VITRAIL_LOC_GLASS_*, VITRAIL_LOC_DISPLAY_*  the uniform locations above
+///   VITRAIL_LOC_<PROGRAM>_*     the uniform locations above (glass, display, interior, haze,
+///                               beammap, passthrough, baseline, sunmap)
 /// Floats are written with 9 significant digits (exact for a float) and always as float literals.
 std::string shader_constants();
 

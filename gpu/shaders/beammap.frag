@@ -3,10 +3,10 @@
 // nearer the sun than the glass, with the slope-scaled bias of interior.frag's crossing test.
 layout(std430, binding = 3) readonly buffer Beams { vec4 beam[]; };  // per pane, XYZ W m-2
 
-layout(location = 1) uniform vec3 u_sun;
-layout(location = 2) uniform mat4 u_sun_matrix;  // world -> sun map texture coordinates and depth
-layout(location = 3) uniform float u_texel_m;
-layout(location = 4) uniform float u_depth_m;
+layout(location = VITRAIL_LOC_BEAMMAP_SUN) uniform vec3 u_sun;
+layout(location = VITRAIL_LOC_BEAMMAP_SUN_MATRIX) uniform mat4 u_sun_matrix;  // world -> sun map texture coordinates and depth
+layout(location = VITRAIL_LOC_BEAMMAP_TEXEL_M) uniform float u_texel_m;
+layout(location = VITRAIL_LOC_BEAMMAP_DEPTH_M) uniform float u_depth_m;
 layout(binding = 1) uniform sampler2DShadow u_building_depth;
 
 layout(location = 0) in vec3 v_world;

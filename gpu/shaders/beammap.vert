@@ -8,7 +8,7 @@ layout(location = 0) in vec3 a_position;  // world ENU metres
 layout(location = 1) in vec3 a_normal;    // the window's outward normal
 layout(location = 2) in int a_pane;       // index into Scene::panes
 
-layout(location = 0) uniform mat4 u_sun_view_projection;
+layout(location = VITRAIL_LOC_BEAMMAP_SUN_VIEW_PROJECTION) uniform mat4 u_sun_view_projection;
 
 layout(location = 0) out vec3 v_world;
 layout(location = 1) flat out vec3 v_normal;

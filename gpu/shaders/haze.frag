@@ -3,15 +3,15 @@
 // frame's depth holds, by a ray march of u_steps jittered steps:
 //   L_in = σ_s p(ω·L) Σ_i E(x_i) V(x_i) e^{−σ_t s_i} Δs,   E from the beam map, V from the interior
 //   sun map; the surface behind is dimmed by e^{−σ_t D} (dual-source blending: dst · T + L_in).
-layout(location = 0) uniform mat4 u_inverse_view_projection;
-layout(location = 1) uniform vec3 u_camera;
-layout(location = 2) uniform vec3 u_sun;
-layout(location = 3) uniform mat4 u_sun_matrix;
-layout(location = 4) uniform float u_texel_m;
-layout(location = 5) uniform float u_depth_m;
-layout(location = 6) uniform vec3 u_haze;  // σ_s, σ_t (1/m), g
-layout(location = 7) uniform int u_steps;
-layout(location = 8) uniform vec2 u_size;  // frame, pixels
+layout(location = VITRAIL_LOC_HAZE_INVERSE_VIEW_PROJECTION) uniform mat4 u_inverse_view_projection;
+layout(location = VITRAIL_LOC_HAZE_CAMERA) uniform vec3 u_camera;
+layout(location = VITRAIL_LOC_HAZE_SUN) uniform vec3 u_sun;
+layout(location = VITRAIL_LOC_HAZE_SUN_MATRIX) uniform mat4 u_sun_matrix;
+layout(location = VITRAIL_LOC_HAZE_TEXEL_M) uniform float u_texel_m;
+layout(location = VITRAIL_LOC_HAZE_DEPTH_M) uniform float u_depth_m;
+layout(location = VITRAIL_LOC_HAZE_HAZE) uniform vec3 u_haze;  // σ_s, σ_t (1/m), g
+layout(location = VITRAIL_LOC_HAZE_STEPS) uniform int u_steps;
+layout(location = VITRAIL_LOC_HAZE_SIZE) uniform vec2 u_size;  // frame, pixels
 layout(binding = 0) uniform sampler2DShadow u_interior_depth;
 layout(binding = 2) uniform sampler2D u_frame_depth;
 layout(binding = 3) uniform sampler2D u_beam_map;

@@ -11,8 +11,8 @@ layout(location = 3) in int a_surface;       // kStoneSurface or kFloorSurface  
 
 invariant gl_Position;  // the same depth in the depth pre-pass and the shading pass
 
-layout(location = 0) uniform mat4 u_view_projection;
-layout(location = 1) uniform int u_window_count;
+layout(location = VITRAIL_LOC_INTERIOR_VIEW_PROJECTION) uniform mat4 u_view_projection;
+layout(location = VITRAIL_LOC_INTERIOR_WINDOW_COUNT) uniform int u_window_count;
 
 // gpu/interior_pass.cpp WindowData, std140 (the same bytes as std430 here), 96 bytes per window, in a
 // uniform block: llvmpipe reads uniform blocks far faster than storage buffers in the per-pixel loop.

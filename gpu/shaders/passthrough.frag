@@ -3,9 +3,9 @@
 // layout every vitrail frame shader uses (gpu/gl.h, Framebuffer):
 //   0: RGBA32F linear colour   1: R32I pane id (-1 = none)   2: R32F sunlit fraction
 
-layout(location = 0) uniform vec4 u_color;
-layout(location = 1) uniform int u_pane;
-layout(location = 2) uniform float u_sunlit;
+layout(location = VITRAIL_LOC_PASSTHROUGH_COLOR) uniform vec4 u_color;
+layout(location = VITRAIL_LOC_PASSTHROUGH_PANE) uniform int u_pane;
+layout(location = VITRAIL_LOC_PASSTHROUGH_SUNLIT) uniform float u_sunlit;
 
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out int o_pane;

@@ -3,7 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+// GCC 12's libstdc++ <regex> trips -Wmaybe-uninitialized inside std::function at -O1 with the
+// sanitizers (the asan preset), a known false positive in the library's own code, not in this file.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <regex>
+#pragma GCC diagnostic pop
 #include <string>
 
 #include "core/pane_lighting.h"
@@ -69,7 +74,7 @@ TEST(ShaderDefines, ConstantsReadBackAsCoresInFloat) {
 
 TEST(ShaderDefines, ShadersHoldNoCopyOfTheInjectedConstants) {
   // 683, the XYZ → sRGB matrix, the lobe series limit and the ripple octave come from shader_constants();
-  // the glass and display programs' uniform locations are named, never numbers.
+  // every program's uniform locations are named, never numbers.
   const std::regex numbered_uniform(R"(layout\s*\(\s*location\s*=\s*[0-9]+\s*\)\s*uniform)");
   for (const char* file : {"glass.vert", "glass.frag", "noise.glsl", "display.frag", "haze.frag", "interior.frag"}) {
     const std::string text(shaders::shader_source(file));
@@ -78,10 +83,12 @@ TEST(ShaderDefines, ShadersHoldNoCopyOfTheInjectedConstants) {
     EXPECT_EQ(text.find("< 0.05"), std::string::npos) << file;
     EXPECT_EQ(text.find("RIPPLE_OCTAVE = "), std::string::npos) << file;
   }
-  for (const char* file : {"glass.vert", "glass.frag", "display.frag"})
+  const auto programs = {"glass.vert",  "glass.frag",   "display.frag",     "interior.vert", "interior.frag", "haze.frag",
+                         "beammap.vert", "beammap.frag", "passthrough.frag", "baseline.vert", "sunmap.vert"};
+  for (const char* file : programs)
     EXPECT_FALSE(std::regex_search(std::string(shaders::shader_source(file)), numbered_uniform)) << file;
   const std::string d = shader_constants();
-  for (const char* file : {"glass.vert", "glass.frag", "display.frag"}) {
+  for (const char* file : programs) {
     // Every location a file names is defined.
     const std::string text(shaders::shader_source(file));
     const std::regex named(R"(location\s*=\s*(VITRAIL_LOC_[A-Z_]+))");
