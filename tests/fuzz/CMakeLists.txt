@@ -41,7 +41,8 @@ function(vitrail_fuzzer)
 endfunction()
 
 # The app parsers the harnesses reach (the vitrail executable itself is not built here).
-add_library(vitrail_fuzz_app STATIC ${PROJECT_SOURCE_DIR}/app/sun_batch.cpp ${PROJECT_SOURCE_DIR}/app/gui_model.cpp)
+add_library(vitrail_fuzz_app STATIC ${PROJECT_SOURCE_DIR}/app/sun_batch.cpp ${PROJECT_SOURCE_DIR}/app/gui_model.cpp
+            ${PROJECT_SOURCE_DIR}/app/series_pass.cpp)  # gui_model.cpp's day series runs the shared series pass
 target_link_libraries(vitrail_fuzz_app PUBLIC vitrail_core PRIVATE vitrail_options)
 
 set(data ${PROJECT_SOURCE_DIR}/data)
