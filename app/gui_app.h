@@ -80,8 +80,8 @@ private:
     bool next = true;   // the action is done (a scrub or a screenshot may take several frames)
     std::string extra;  // for the script's log
   };
-  Applied apply(const Action& todo);
-  void push(Action todo) { pushed_.push_back(std::move(todo)); }
+  Applied apply(const Action& request);
+  void push(Action request) { pushed_.push_back(std::move(request)); }
   void apply_pushed();  // each guarded: a refused one lands on the status line
   std::vector<Action> pushed_;
   // per frame

@@ -15,7 +15,7 @@ void GuiApp::log_script(const ScriptLine& line, const std::string& extra) {
 
 // The one action path (docs/gui.md "Actions"): a script line, a click, a key or a slider is an Action,
 // and this is where each one takes effect.
-GuiApp::Applied GuiApp::apply(const Action& todo) {
+GuiApp::Applied GuiApp::apply(const Action& request) {
   namespace a = action;
   bool next = true;
   std::string extra;
@@ -113,7 +113,7 @@ GuiApp::Applied GuiApp::apply(const Action& todo) {
           extra = scale;
         }
       },
-      todo);
+      request);
   return {next, extra};
 }
 
