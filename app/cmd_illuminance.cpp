@@ -31,6 +31,7 @@ struct IlluminanceOptions {
   double grid = 0.5, height = 0.0;
   std::string format = "csv";
   int samples = 4;
+  bool exact = false;  // the sky term per pane, Lambert's polygon (else SensorGrid's clustered form)
   SkyOptions sky;
 };
 
@@ -54,7 +55,7 @@ void run(const IlluminanceOptions& o) {
   const FramePipeline pipeline(scene, fo);
   const Frame frame = chosen.instant ? pipeline.at(*chosen.instant) : pipeline.at(chosen.position);
   const InteriorReference reference(scene);
-  const SensorGrid grid(reference, floor_sensors(reference, o.grid, o.height));
+  const SensorGrid grid(reference, floor_sensors(reference, o.grid, o.height), o.exact ? 0.0 : kSensorClusterFarField);
   if (grid.sensors().empty()) throw InputError(scene.file.string() + ": no floor found under the sensor grid");
   const std::vector<SensorLight> light = grid.evaluate(*frame.lighting.interior, o.samples);
   const auto lux = [](const Xyz& e) { return sensor_lux(e); };
@@ -131,6 +132,7 @@ void add_illuminance_command(CLI::App& app) {
   cmd->add_option("--format", o->format, "csv, png (false-colour plan) or exr")->capture_default_str();
   cmd->add_option("--samples", o->samples, "Directions over the sun's disk per sensor (1..256)")->capture_default_str();
   cmd->add_option("--out", o->out, "Output file (default for csv: standard output)");
+  cmd->add_flag("--exact", o->exact, "Sky term from every pane's exact form factor (the reference; default: far panes clustered, p95 error 0.16 %)");
   add_sky_options(*cmd, o->sky);
   cmd->callback([o] { run(*o); });
 }

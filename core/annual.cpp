@@ -298,7 +298,8 @@ YearSeries compute_year(const Scene& scene, const YearOptions& o, YearStats* sta
   std::vector<int> sensor_pane;         // [bin * sensors + s]
   if (scene.interior && o.sensor_grid_m) {
     reference = std::make_unique<InteriorReference>(scene);
-    // The coefficients take a far pane's Ω⊥ in its point form (0.4 % at 8 diameters, interior_light.h).
+    // The coefficients take the clustered sky term: a pane or cluster of panes farther than 8 of its
+    // diameters is one point-form term (interior_light.h SensorGrid); the reference path is exact.
     sensor_grid = std::make_unique<SensorGrid>(*reference, floor_sensors(*reference, *o.sensor_grid_m, o.sensor_height_m),
                                                coefficients ? kSensorFarField : 0.0);
     y.sensor_grid_m = *o.sensor_grid_m;
@@ -537,13 +538,14 @@ YearSeries compute_year(const Scene& scene, const YearOptions& o, YearStats* sta
   // The sensors' sky (coefficients): Σ_pane Ω⊥(sensor, pane) × the pane's day of transmitted radiance,
   // for every day at once (per sensor and day the same sum in pane order, whatever days the run holds).
   const std::size_t nd = mine.size();
+  // Through the grid's sky terms (a pane or a cluster of panes, its area-weighted mean radiance).
+  const std::vector<double> node_radiance = coefficients && sensors ? sensor_grid->node_means(day_radiance, nd) : std::vector<double>{};
   parallel_for(sensors, [&](std::size_t j) {
     if (coefficients) {
       std::vector<double> sky(nd, 0.0);
-      for (std::size_t i = 0; i < panes; ++i) {
-        const double f = sensor_grid->pane_factor(j, i);
-        if (!(f > 0)) continue;
-        const double* r = &day_radiance[i * nd];
+      for (const SensorGrid::SkyTerm& t : sensor_grid->sky_terms(j)) {
+        const double f = t.factor;
+        const double* r = &node_radiance[t.node * nd];
         for (std::size_t d = 0; d < nd; ++d) sky[d] += f * r[d];
       }
       for (std::size_t d = 0; d < nd; ++d) y.sensor_cells[d * sensors + j].sky_lxh = sky[d];

@@ -19,6 +19,7 @@ Fidelity Fidelity::preset_named(std::string_view name) {
     f.texture = false;
     f.paint = false;
     f.lobe_spread = false;
+    f.masonry = false;
   } else if (name == "balanced") {
     // the defaults
   } else if (name == "reference") {
@@ -52,7 +53,7 @@ std::string Fidelity::to_string() const {
          " shadow=" + std::to_string(shadow_samples) + " sun=" + std::to_string(sun_samples) +
          " sky=" + (sky == SkyModel::off ? std::string("off") : "cie(" + std::to_string(sky_type) + ")") +
          " sky_samples=" + std::to_string(sky_samples) + " texture=" + (texture ? "on" : "off") + " paint=" + (paint ? "on" : "off") +
-         " lobe=" + (lobe_spread ? "on" : "off");
+         " lobe=" + (lobe_spread ? "on" : "off") + " masonry=" + (masonry ? "on" : "off");
 }
 
 }  // namespace vitrail

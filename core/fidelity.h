@@ -24,12 +24,14 @@ struct Fidelity {
   bool paint = true;          ///< the windows' painted detail (grisaille, silver stain; core/paint.h); off in draft
   bool lobe_spread = true;    ///< the interior's sun pools spread by textured glass's forward lobe (scatter_exponent
                               ///< < 1000; docs/interior.md "Textured glass"); off in draft: every pane images sharply
+  bool masonry = true;        ///< the interior's stone drawn as ashlar courses, joints and blocks (core/masonry.h,
+                              ///< docs/interior.md "Masonry"; the area-mean reflectance unchanged); off in draft
 
   /// "balanced" etc.; throws InputError for an unknown preset.
   static Fidelity preset_named(std::string_view name);
   /// Throws InputError naming the knob when one is out of range.
   void validate() const;
-  /// One line, e.g. "preset=balanced solar=spa spectral=16 shadow=16 sun=4 sky=cie(12) sky_samples=64 texture=on paint=on lobe=on".
+  /// One line, e.g. "preset=balanced solar=spa spectral=16 shadow=16 sun=4 sky=cie(12) sky_samples=64 texture=on paint=on lobe=on masonry=on".
   std::string to_string() const;
 };
 

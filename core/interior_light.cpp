@@ -90,6 +90,38 @@ InteriorReference::InteriorReference(const Scene& scene) : scene_(scene), window
   for (double n : lobe_)
     if (n > 0 && std::find(lobe_n_.begin(), lobe_n_.end(), n) == lobe_n_.end()) lobe_n_.push_back(n);
   std::sort(lobe_n_.begin(), lobe_n_.end());
+  // About 4 cells per pane, square; each pane listed in every cell its bounding box meets.
+  bins_.resize(windows_.size());
+  for (std::size_t w = 0; w < windows_.size(); ++w) {
+    const InteriorWindow& win = windows_[w];
+    PaneBins& b = bins_[w];
+    const std::vector<int>& ids = scene.windows[w].panes;
+    const glm::dvec2 ext = glm::max(win.hi - win.lo, glm::dvec2(1e-9));
+    b.cell = std::sqrt(ext.x * ext.y / (4.0 * static_cast<double>(std::max<std::size_t>(1, ids.size()))));
+    b.nx = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::ceil(ext.x / b.cell)), 1, 4096);
+    b.ny = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::ceil(ext.y / b.cell)), 1, 4096);
+    const auto cell_of = [&](double x, double lo, std::int64_t n) {
+      return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((x - lo) / b.cell)), 0, n - 1);
+    };
+    std::vector<std::vector<int>> cells(static_cast<std::size_t>(b.nx * b.ny));
+    for (int k : ids) {
+      const Polygon& poly = scene.panes[static_cast<std::size_t>(k)].polygon;
+      if (poly.empty()) continue;
+      glm::dvec2 lo = poly.front(), hi = lo;
+      for (glm::dvec2 q : poly) {
+        lo = glm::min(lo, q);
+        hi = glm::max(hi, q);
+      }
+      for (std::int64_t j = cell_of(lo.y, win.lo.y, b.ny); j <= cell_of(hi.y, win.lo.y, b.ny); ++j)
+        for (std::int64_t i = cell_of(lo.x, win.lo.x, b.nx); i <= cell_of(hi.x, win.lo.x, b.nx); ++i)
+          cells[static_cast<std::size_t>(j * b.nx + i)].push_back(k);
+    }
+    b.begin.assign(cells.size() + 1, 0);
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      b.begin[c + 1] = b.begin[c] + static_cast<std::uint32_t>(cells[c].size());
+      b.panes.insert(b.panes.end(), cells[c].begin(), cells[c].end());
+    }
+  }
 }
 
 int InteriorReference::exit_pane(glm::dvec3 p, glm::dvec3 d, double* t_exit) const {
@@ -104,7 +136,12 @@ int InteriorReference::exit_pane(glm::dvec3 p, glm::dvec3 d, double* t_exit) con
     const glm::dvec3 q = p + t * d - win.center;
     const glm::dvec2 uv{glm::dot(q, win.u), glm::dot(q, win.v)};
     if (uv.x < win.lo.x || uv.y < win.lo.y || uv.x > win.hi.x || uv.y > win.hi.y) continue;
-    for (int k : scene_.windows[w].panes) {
+    const PaneBins& b = bins_[w];
+    const std::int64_t ci = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((uv.x - win.lo.x) / b.cell)), 0, b.nx - 1);
+    const std::int64_t cj = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((uv.y - win.lo.y) / b.cell)), 0, b.ny - 1);
+    const auto c = static_cast<std::size_t>(cj * b.nx + ci);
+    for (std::uint32_t e = b.begin[c]; e < b.begin[c + 1]; ++e) {
+      const int k = b.panes[e];
       const Polygon& poly = scene_.panes[static_cast<std::size_t>(k)].polygon;
       if (!contains(poly, uv)) continue;
       best = t;
@@ -119,7 +156,10 @@ int InteriorReference::exit_pane(glm::dvec3 p, glm::dvec3 d, double* t_exit) con
 int InteriorReference::sunlit_pane(glm::dvec3 p, glm::dvec3 d) const {
   double t = 0;
   const int pane = exit_pane(p, d, &t);
-  if (pane < 0) return -1;
+  return pane < 0 ? -1 : unblocked(p, d, pane, t);
+}
+
+int InteriorReference::unblocked(glm::dvec3 p, glm::dvec3 d, int pane, double t) const {
   // The interior before the glass (tracery starts 5 mm inside it; stop 1 mm short of the plane).
   if (interior_->occluded(p, d, 1e-4, t - 1e-3)) return -1;
   const InteriorWindow& win = windows_[static_cast<std::size_t>(scene_.panes[static_cast<std::size_t>(pane)].window)];
@@ -137,12 +177,13 @@ Xyz InteriorReference::direct_along(glm::dvec3 p, glm::dvec3 n, glm::dvec3 d, co
   return scaled(cos_p, light.beam[static_cast<std::size_t>(pane)]);
 }
 
-InteriorReference::SunDirections InteriorReference::sun_directions(const InteriorLighting& light, int sun_samples) const {
+InteriorReference::SunDirections InteriorReference::sun_directions(const InteriorLighting& light, int sun_samples,
+                                                                   int lobe_samples) const {
   SunDirections out;
   if (!light.sun_up) return out;
   out.disk = sun_samples <= 1 ? std::vector<glm::dvec3>{light.sun} : sun_disk_directions(light.sun, sun_samples);
   out.lobe_n = lobe_n_;
-  for (double n : lobe_n_) out.lobe.push_back(lobe_directions(light.sun, n, std::max(kLobeSamples, sun_samples)));
+  for (double n : lobe_n_) out.lobe.push_back(lobe_directions(light.sun, n, std::max(lobe_samples, sun_samples)));
   return out;
 }
 
@@ -152,8 +193,12 @@ Xyz InteriorReference::direct_sum(glm::dvec3 p, glm::dvec3 n, const std::vector<
   for (const glm::dvec3& d : dirs) {
     const double cos_p = glm::dot(n, d);
     if (!(cos_p > 0)) continue;
-    const int pane = sunlit_pane(p, d);
+    // The exit pane first: a pane of another lobe's set costs no occlusion rays (the same answer).
+    double t = 0;
+    int pane = exit_pane(p, d, &t);
     if (pane < 0 || lobe_[static_cast<std::size_t>(pane)] != lobe) continue;
+    pane = unblocked(p, d, pane, t);
+    if (pane < 0) continue;
     if (lobe == 0.0) {
       e = sum(e, scaled(cos_p, light.beam[static_cast<std::size_t>(pane)]));
       continue;
@@ -250,53 +295,148 @@ std::vector<Sensor> floor_sensors(const InteriorReference& reference, double spa
 }
 
 SensorGrid::SensorGrid(const InteriorReference& reference, std::vector<Sensor> sensors, double far_field)
-    : reference_(reference), sensors_(std::move(sensors)) {
+    : reference_(reference), sensors_(std::move(sensors)), far_field_(far_field) {
   const Scene& scene = reference.scene();
   const std::size_t panes = scene.panes.size();
   std::vector<std::vector<glm::dvec3>> world(panes);
-  // Per pane its centroid (of the vertices), area and diameter (twice the farthest vertex), for the
-  // far-field form.
+  // The nodes' area centroid, area, diameter and window; panes first.
   std::vector<glm::dvec3> centre(panes);
-  std::vector<double> area(panes), diameter(panes);
+  std::vector<double> diameter(panes);
+  std::vector<std::size_t> window(panes);
+  node_area_.assign(panes, 0.0);
+  node_child_.assign(panes, {-1, -1});
   for (std::size_t k = 0; k < panes; ++k) {
-    const InteriorWindow& win = reference.windows()[static_cast<std::size_t>(scene.panes[k].window)];
+    window[k] = static_cast<std::size_t>(scene.panes[k].window);
+    const InteriorWindow& win = reference.windows()[window[k]];
     for (glm::dvec2 q : scene.panes[k].polygon) world[k].push_back(win.to_world(q));
-    for (const glm::dvec3& v : world[k]) centre[k] += v / static_cast<double>(world[k].size());
+    node_area_[k] = std::abs(signed_area(scene.panes[k].polygon));
+    centre[k] = node_area_[k] > 0 ? win.to_world(centroid(scene.panes[k].polygon)) : glm::dvec3(0);
+    if (!(node_area_[k] > 0))
+      for (const glm::dvec3& v : world[k]) centre[k] += v / static_cast<double>(world[k].size());
     for (const glm::dvec3& v : world[k]) diameter[k] = std::max(diameter[k], 2 * glm::length(v - centre[k]));
-    area[k] = std::abs(signed_area(scene.panes[k].polygon));
   }
-  pane_factors_.assign(sensors_.size() * panes, 0.f);
+  // Per window its tree (clustered form only): split the panes at the median of the longer extent of
+  // their centroids, recursively; a parent's diameter bounds its children's spheres.
+  std::vector<std::int32_t> root(reference.windows().size(), -1);
+  const auto build = [&](auto&& self, std::vector<std::int32_t>& ids, std::size_t lo, std::size_t hi) -> std::int32_t {
+    if (hi - lo == 1) return ids[lo];
+    glm::dvec3 bmin(std::numeric_limits<double>::infinity()), bmax(-std::numeric_limits<double>::infinity());
+    for (std::size_t i = lo; i < hi; ++i) {
+      bmin = glm::min(bmin, centre[static_cast<std::size_t>(ids[i])]);
+      bmax = glm::max(bmax, centre[static_cast<std::size_t>(ids[i])]);
+    }
+    const glm::dvec3 ext = bmax - bmin;
+    const int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
+    const std::size_t mid = lo + (hi - lo) / 2;
+    std::nth_element(ids.begin() + static_cast<std::ptrdiff_t>(lo), ids.begin() + static_cast<std::ptrdiff_t>(mid),
+                     ids.begin() + static_cast<std::ptrdiff_t>(hi), [&](std::int32_t a, std::int32_t b) {
+                       const double ca = centre[static_cast<std::size_t>(a)][axis], cb = centre[static_cast<std::size_t>(b)][axis];
+                       return ca < cb || (ca == cb && a < b);
+                     });
+    const std::int32_t a = self(self, ids, lo, mid), b = self(self, ids, mid, hi);
+    const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+    const double area = node_area_[ua] + node_area_[ub];
+    const glm::dvec3 c = area > 0 ? (node_area_[ua] * centre[ua] + node_area_[ub] * centre[ub]) / area : (centre[ua] + centre[ub]) / 2.0;
+    const double d = std::max(2 * glm::length(centre[ua] - c) + diameter[ua], 2 * glm::length(centre[ub] - c) + diameter[ub]);
+    node_area_.push_back(area);
+    node_child_.push_back({a, b});
+    centre.push_back(c);
+    diameter.push_back(d);
+    window.push_back(window[ua]);
+    return static_cast<std::int32_t>(node_area_.size() - 1);
+  };
+  if (far_field > 0)
+    for (std::size_t w = 0; w < scene.windows.size(); ++w) {
+      std::vector<std::int32_t> ids(scene.windows[w].panes.begin(), scene.windows[w].panes.end());
+      if (!ids.empty()) root[w] = build(build, ids, 0, ids.size());
+    }
+  VITRAIL_CHECK_OP(node_area_.size(), <, std::size_t{1} << 31);
+
+  std::vector<std::vector<SkyTerm>> per(sensors_.size());
   parallel_for(sensors_.size(), [&](std::size_t i) {
     const Sensor& s = sensors_[i];
-    for (std::size_t k = 0; k < panes; ++k) {
-      const InteriorWindow& win = reference.windows()[static_cast<std::size_t>(scene.panes[k].window)];
-      if (!(glm::dot(s.position - win.center, win.n) < 0)) continue;
-      const glm::dvec3 d = centre[k] - s.position;
-      const double r = glm::length(d);
-      double f;
-      if (far_field > 0 && r > far_field * diameter[k]) {
-        const glm::dvec3 u = d / r;
-        f = area[k] * std::max(0.0, glm::dot(s.normal, u)) * std::max(0.0, glm::dot(win.n, u)) / (r * r);
-      } else {
-        f = projected_solid_angle(s.position, s.normal, world[k]);
+    std::vector<SkyTerm>& out = per[i];
+    const auto exact = [&](std::size_t k) {
+      const double f = projected_solid_angle(s.position, s.normal, world[k]);
+      if (f > 0) out.push_back({static_cast<std::uint32_t>(k), static_cast<float>(f)});
+    };
+    if (!(far_field > 0)) {
+      for (std::size_t k = 0; k < panes; ++k) {
+        const InteriorWindow& win = reference.windows()[window[k]];
+        if (glm::dot(s.position - win.center, win.n) < 0) exact(k);
       }
-      pane_factors_[i * panes + k] = static_cast<float>(f);
+      return;
+    }
+    std::vector<std::int32_t> stack;
+    for (std::size_t w = 0; w < root.size(); ++w) {
+      const InteriorWindow& win = reference.windows()[w];
+      if (root[w] < 0 || !(glm::dot(s.position - win.center, win.n) < 0)) continue;
+      stack.assign(1, root[w]);
+      while (!stack.empty()) {
+        const auto k = static_cast<std::size_t>(stack.back());
+        stack.pop_back();
+        const glm::dvec3 d = centre[k] - s.position;
+        const double r = glm::length(d);
+        if (r > far_field * diameter[k]) {
+          const glm::dvec3 u = d / r;
+          const double f = node_area_[k] * std::max(0.0, glm::dot(s.normal, u)) * std::max(0.0, glm::dot(win.n, u)) / (r * r);
+          if (f > 0) out.push_back({static_cast<std::uint32_t>(k), static_cast<float>(f)});
+        } else if (node_child_[k][0] < 0) {
+          exact(k);
+        } else {
+          stack.push_back(node_child_[k][1]);
+          stack.push_back(node_child_[k][0]);
+        }
+      }
     }
   });
+  term_begin_.assign(sensors_.size() + 1, 0);
+  for (std::size_t i = 0; i < per.size(); ++i) term_begin_[i + 1] = term_begin_[i] + per[i].size();
+  terms_.reserve(term_begin_.back());
+  for (std::vector<SkyTerm>& t : per) {
+    terms_.insert(terms_.end(), t.begin(), t.end());
+    std::vector<SkyTerm>().swap(t);
+  }
+}
+
+std::vector<double> SensorGrid::node_means(std::span<const double> pane_values, std::size_t width) const {
+  const std::size_t panes = reference_.scene().panes.size();
+  VITRAIL_CHECK_OP(pane_values.size(), ==, panes * width);
+  std::vector<double> out(node_area_.size() * width, 0.0);
+  std::copy(pane_values.begin(), pane_values.end(), out.begin());
+  // Children come before their parents: one pass, each cluster from its two children's means.
+  for (std::size_t k = panes; k < node_area_.size(); ++k) {
+    const auto a = static_cast<std::size_t>(node_child_[k][0]), b = static_cast<std::size_t>(node_child_[k][1]);
+    const double wa = node_area_[k] > 0 ? node_area_[a] / node_area_[k] : 0.5, wb = node_area_[k] > 0 ? node_area_[b] / node_area_[k] : 0.5;
+    for (std::size_t j = 0; j < width; ++j) out[k * width + j] = wa * out[a * width + j] + wb * out[b * width + j];
+  }
+  return out;
 }
 
 std::vector<SensorLight> SensorGrid::evaluate(const InteriorLighting& light, int sun_samples) const {
   const std::size_t panes = reference_.scene().panes.size();
   VITRAIL_CHECK_OP(light.pane_sky.size(), ==, panes);
+  std::vector<double> rows(3 * panes);
+  for (std::size_t k = 0; k < panes; ++k) {
+    rows[3 * k] = light.pane_sky[k].x;
+    rows[3 * k + 1] = light.pane_sky[k].y;
+    rows[3 * k + 2] = light.pane_sky[k].z;
+  }
+  const std::vector<double> node_sky = node_means(rows, 3);
   std::vector<SensorLight> out(sensors_.size());
   const InteriorReference::SunDirections dirs = reference_.sun_directions(light, sun_samples);
   parallel_for(sensors_.size(), [&](std::size_t i) {
     const Sensor& s = sensors_[i];
     SensorLight& o = out[i];
     o.direct = reference_.direct(s.position, s.normal, light, dirs);
-    const float* f = &pane_factors_[i * panes];
-    for (std::size_t k = 0; k < panes; ++k)
-      if (f[k] > 0) o.sky = sum(o.sky, scaled(f[k], light.pane_sky[k]));
+    double x = 0, y = 0, z = 0;
+    for (const SkyTerm& t : sky_terms(i)) {
+      const double* l = &node_sky[3 * t.node];
+      x += t.factor * l[0];
+      y += t.factor * l[1];
+      z += t.factor * l[2];
+    }
+    o.sky = {x, y, z};
     o.interreflected = light.interreflected;
   });
   return out;

@@ -14,8 +14,11 @@
 //    projected solid angle (Lambert's formula, interior_geometry.h), with no blocking;
 //  - the interreflected light: InteriorLighting::interreflected (the split-flux estimate).
 // These are what the GPU's real-time approximations are measured against (docs/accuracy.md).
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -60,7 +63,9 @@ public:
     std::vector<double> lobe_n;                      ///< distinct exponents of the scene's textured panes
     std::vector<std::vector<glm::dvec3>> lobe;       ///< per lobe_n
   };
-  SunDirections sun_directions(const InteriorLighting& light, int sun_samples) const;
+  /// `lobe_samples`: the lobe's directions (the default kLobeSamples; bench_interior --accuracy
+  /// measures fewer against 256).
+  SunDirections sun_directions(const InteriorLighting& light, int sun_samples, int lobe_samples = kLobeSamples) const;
   /// Direct irradiance (XYZ, W m⁻²) at p with unit normal n (toward the room).
   Xyz direct(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& light, int sun_samples) const;
   Xyz direct(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& light, const SunDirections& dirs) const;
@@ -85,6 +90,17 @@ private:
   std::unique_ptr<RayScene> interior_, building_;
   std::vector<double> lobe_;     // per pane, 0: float
   std::vector<double> lobe_n_;   // distinct nonzero lobe_ values
+  /// Per window a uniform grid over its (u, v) bounds: per cell the panes whose bounding box meets it,
+  /// in the window's pane order, so exit_pane() tests a few polygons, not all (the same answer).
+  struct PaneBins {
+    double cell = 1;
+    std::int64_t nx = 1, ny = 1;
+    std::vector<std::uint32_t> begin;  // nx · ny + 1
+    std::vector<int> panes;
+  };
+  std::vector<PaneBins> bins_;
+  /// sunlit_pane() given the exit pane and its distance t: `pane`, or −1 when blocked.
+  int unblocked(glm::dvec3 p, glm::dvec3 d, int pane, double t) const;
   /// Σ over dirs of direct_along() for the panes whose lobe is `lobe`.
   Xyz direct_sum(glm::dvec3 p, glm::dvec3 n, const std::vector<glm::dvec3>& dirs, const InteriorLighting& light,
                  double lobe) const;
@@ -110,27 +126,57 @@ struct SensorLight {
   }
 };
 
-/// Sensors with what does not change over a day cached: each sensor's exact Ω⊥ of every pane (the
-/// sky term's geometry), so an instant costs the direct rays and one multiply-add per pane.
+/// SensorGrid's clustered sky term: a cluster of a window's panes (a node of the window's tree)
+/// farther from a sensor than this many times its diameter is one point-form term (docs/interior.md
+/// "Sensor grid"); chosen so that the per-sensor sky error is under 0.5 % at the 95th percentile on
+/// the bundled scenes (docs/accuracy.md).
+inline constexpr double kSensorClusterFarField = 8.0;
+
+/// Sensors with what does not change over a day cached: each sensor's sky term as a short list of
+/// (node, Ω⊥) terms, so an instant costs the direct rays and one multiply-add per term.
+///
+/// The nodes: node k < panes is pane k; the others are clusters, per window a binary tree over its
+/// panes (split at the median of the longer extent of the panes' centroids). A node has the area A
+/// of its panes, their area centroid c and a diameter D (a bound on twice the distance from c to any
+/// of its vertices); its radiance is the area-weighted mean of its panes' (node_means()).
 class SensorGrid {
 public:
-  /// The reference must outlive this. `far_field` > 0: a pane farther from a sensor than far_field
-  /// times its diameter gets the point form A cos θ_s cos θ_p / r² instead of Lambert's exact polygon
-  /// (relative error about (D / 2r)², 0.4 % at far_field = 8; the year's coefficients use it); 0: exact.
-  SensorGrid(const InteriorReference& reference, std::vector<Sensor> sensors, double far_field = 0);
+  /// The reference must outlive this. `far_field` > 0: per window from the root, a node farther from
+  /// the sensor than far_field × D is one term, its point form A cos θ_s cos θ_p / r²; a nearer
+  /// cluster opens into its two children; a nearer pane gets Lambert's exact polygon (relative
+  /// error of a lone pane's point form about (D / 2r)², 0.4 % at 8). 0: exact, every pane Lambert's
+  /// polygon, one term per pane in pane order (the reference; `vitrail illuminance --exact`).
+  SensorGrid(const InteriorReference& reference, std::vector<Sensor> sensors,
+             double far_field = kSensorClusterFarField);
   const std::vector<Sensor>& sensors() const { return sensors_; }
-  /// Ω⊥ of pane k seen from sensor i (sr; 0 for a pane the sensor is not inside of): the sky term is
-  /// Σ_k pane_factor(i, k) · pane_sky[k].
-  float pane_factor(std::size_t sensor, std::size_t pane) const {
-    return pane_factors_[sensor * reference_.scene().panes.size() + pane];
+  double far_field() const { return far_field_; }
+
+  /// One term of a sensor's sky sum: Ω⊥ (sr) of a node times that node's mean radiance.
+  struct SkyTerm {
+    std::uint32_t node = 0;
+    float factor = 0;
+  };
+  /// Sensor i's terms: its sky is Σ factor · node_means(pane_sky)[node].
+  std::span<const SkyTerm> sky_terms(std::size_t sensor) const {
+    return {terms_.data() + term_begin_[sensor], terms_.data() + term_begin_[sensor + 1]};
   }
+  std::size_t term_count() const { return terms_.size(); }
+  std::size_t node_count() const { return node_area_.size(); }
+  /// Per node the area-weighted mean of per-pane rows of `width` values (pane k's row at
+  /// pane_values[k · width]): a pane's node is its own row exactly, a cluster's Σ A_k row_k / Σ A_k.
+  std::vector<double> node_means(std::span<const double> pane_values, std::size_t width) const;
   /// Every sensor's light for one frame, `sun_samples` directions over the sun's disk (in parallel).
   std::vector<SensorLight> evaluate(const InteriorLighting& light, int sun_samples) const;
 
 private:
   const InteriorReference& reference_;
   std::vector<Sensor> sensors_;
-  std::vector<float> pane_factors_;  // sensors × panes, sensor-major, sr
+  double far_field_ = 0;
+  // The nodes (panes first), children before parents.
+  std::vector<double> node_area_;
+  std::vector<std::array<std::int32_t, 2>> node_child_;  // −1: a pane
+  std::vector<SkyTerm> terms_;                          // sensor-major
+  std::vector<std::size_t> term_begin_;                 // sensors + 1
 };
 
 }  // namespace vitrail

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/error.h"
+#include "core/masonry.h"
 #include "core/occlusion.h"
 #include "core/polygon.h"
 #include "gpu/shader_defines.h"
@@ -40,7 +42,36 @@ void put(float* out, glm::dvec3 v, double w) {
   out[3] = static_cast<float>(w);
 }
 
-Program interior_program(bool sun_down, bool aovs) {
+// The masonry's constants (core/masonry.h) for interior.frag's VITRAIL_MASONRY variant.
+std::string masonry_defines() {
+  std::string out = "#define VITRAIL_MASONRY 1\n";
+  char line[200];
+  const auto def = [&](const char* name, double v) {
+    std::snprintf(line, sizeof line, "#define %s %.9g\n", name, v);
+    out += line;
+  };
+  def("MASONRY_JOINT_M", masonry::kJointM);
+  def("MASONRY_MORTAR_RATIO", masonry::kMortarRatio);
+  def("MASONRY_LUMINANCE_VARIATION", masonry::kLuminanceVariation);
+  def("MASONRY_HUE_VARIATION", masonry::kHueVariation);
+  def("MASONRY_VAULT_NZ", masonry::kVaultNz);
+  std::snprintf(line, sizeof line, "#define VITRAIL_FLOOR_SURFACE %d\n", static_cast<int>(kFloorSurface));
+  out += line;
+  const auto pattern = [&](const char* name, const masonry::Pattern& p) {
+    std::snprintf(line, sizeof line,
+                  "#define MASONRY_%s_COURSE %.9g\n#define MASONRY_%s_LENGTHS vec4(%.9g, %.9g, %.9g, %.9g)\n"
+                  "#define MASONRY_%s_SALT %uu\n#define MASONRY_%s_SCALE %.9g\n",
+                  name, p.course_m, name, p.lengths_m[0], p.lengths_m[1], p.lengths_m[2], p.lengths_m[3], name,
+                  static_cast<unsigned>(p.salt), name, masonry::stone_scale(p));
+    out += line;
+  };
+  pattern("WALL", masonry::kWall);
+  pattern("FLOOR", masonry::kFloor);
+  pattern("VAULT", masonry::kVault);
+  return out;
+}
+
+Program interior_program(bool sun_down, bool aovs, bool masonry) {
   char defines[240];
   std::snprintf(defines, sizeof defines, "#define SUN_TAN_RADIUS %.9g\n#define MAX_SUN_SAMPLES %d\n#define MAX_WINDOWS %d\n#line 2\n",
                 std::tan(kSunRadiusDeg * 3.14159265358979323846 / 180.0), kMaxSunSamples, kMaxWindows);
@@ -50,6 +81,7 @@ Program interior_program(bool sun_down, bool aovs) {
                     shader_with_prelude(shaders::shader_source("interior.frag"),
                                         (sun_down ? std::string("#define VITRAIL_SUN_DOWN 1\n") : std::string()) +
                                             (aovs ? std::string("#define VITRAIL_AOV 1\n") : std::string()) +
+                                            (masonry ? masonry_defines() : std::string()) +
                                             shader_constants() + defines),
                     "interior.frag");
   return Program({std::cref(vert), std::cref(frag)});
@@ -94,8 +126,8 @@ InteriorPass::InteriorPass(const Scene& scene, const InteriorOptions& options, b
       windows_(interior_windows(scene)),
       geometry_(build_interior_geometry(scene, windows_, options.max_edge_m)),
       atlas_(build_pane_atlas(scene, windows_, options.atlas_cell_m)),
-      program_(interior_program(false, aovs)),
-      sun_down_(interior_program(true, aovs)),
+      program_(interior_program(false, aovs, scene.fidelity.masonry)),
+      sun_down_(interior_program(true, aovs, scene.fidelity.masonry)),
       sunmap_(Program::embedded({"sunmap.vert", "sunmap.frag"})),
       interior_map_(options.sun_map_size),
       building_map_(options.sun_map_size) {

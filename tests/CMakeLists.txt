@@ -25,6 +25,7 @@ add_executable(test_core
   core/test_exposure.cpp
   core/test_interior.cpp
   core/test_interior_lobe.cpp
+  core/test_sensor_grid.cpp
   core/test_sky_light.cpp
   core/test_epw.cpp
   core/test_svg_design.cpp
@@ -32,6 +33,7 @@ add_executable(test_core
   core/test_csv.cpp
   core/test_default_view.cpp
   core/test_stone.cpp
+  core/test_masonry.cpp
   core/test_annual.cpp
 )
 target_link_libraries(test_core PRIVATE vitrail_core GTest::gtest_main vitrail_options)

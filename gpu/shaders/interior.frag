@@ -10,6 +10,8 @@
 // jambs, walls) is filtered over the same footprint; the building's sun map at the crossing point
 // says whether the building outside shades it. The VITRAIL_SUN_DOWN variant (the sun below the
 // horizon) has no direct term at all: llvmpipe pays for a branch's body even when no pixel takes it.
+// The VITRAIL_MASONRY variant (fidelity masonry) draws the stone as ashlar: a factor of area mean 1 on
+// the reflectance, applied last (masonry_factor(), core/masonry.h).
 #ifndef SUN_TAN_RADIUS
 #define SUN_TAN_RADIUS 0.004651  // tan(0.2665°): core kSunAngularRadiusDeg (injected by the C++ side)
 #endif
@@ -122,6 +124,80 @@ float interior_visibility(vec3 p, vec3 n, float cos_p, float radius_m) {
   return sum / float(u_pcf_taps);
 }
 
+#ifdef VITRAIL_MASONRY
+// Ashlar masonry (docs/interior.md "Masonry"): the mirror of core/masonry.h, line for line; its
+// constants come from there through the C++ side's defines (MASONRY_*). The factor on the
+// material's reflectance has an area mean of exactly 1: the sensors and the interreflection, which
+// use the material's reflectance, stay true.
+uint masonry_hash(uint x) {
+  x ^= x >> 16;
+  x *= 0x7feb352du;
+  x ^= x >> 15;
+  x *= 0x846ca68bu;
+  x ^= x >> 16;
+  return x;
+}
+float masonry_unit(uint h) { return (float(h >> 16) + 0.5) / 65536.0; }
+
+float joint_coverage(float x, float period, float f) {
+  f = max(f, 1e-5);
+  float y0 = x - 0.5 * f + 0.5 * MASONRY_JOINT_M, y1 = x + 0.5 * f + 0.5 * MASONRY_JOINT_M;
+  float n0 = floor(y0 / period), n1 = floor(y1 / period);
+  float below = (n1 - n0) * MASONRY_JOINT_M + clamp(y1 - n1 * period, 0.0, MASONRY_JOINT_M) -
+                clamp(y0 - n0 * period, 0.0, MASONRY_JOINT_M);
+  return clamp(below / f, 0.0, 1.0);
+}
+
+// pattern: 0 wall, 1 floor, 2 vault (core/masonry.h kWall, kFloor, kVault).
+vec3 masonry_factor(int pattern, vec2 uv, vec2 fw) {
+  float h = pattern == 0 ? MASONRY_WALL_COURSE : pattern == 1 ? MASONRY_FLOOR_COURSE : MASONRY_VAULT_COURSE;
+  vec4 lengths = pattern == 0 ? MASONRY_WALL_LENGTHS : pattern == 1 ? MASONRY_FLOOR_LENGTHS : MASONRY_VAULT_LENGTHS;
+  uint salt = pattern == 0 ? MASONRY_WALL_SALT : pattern == 1 ? MASONRY_FLOOR_SALT : MASONRY_VAULT_SALT;
+  float scale = pattern == 0 ? MASONRY_WALL_SCALE : pattern == 1 ? MASONRY_FLOOR_SCALE : MASONRY_VAULT_SCALE;
+  float cf = floor(uv.y / h);
+  uint course = uint(int(cf));
+  uint hc = masonry_hash(course ^ salt);
+  float len = lengths[int((hc >> 8) & 3u)];
+  float offset = masonry_unit(hc) * len;
+  float bed = joint_coverage(uv.y, h, fw.y);
+  float head = joint_coverage(uv.x - offset, len, fw.x);
+  float m = 1.0 - (1.0 - bed) * (1.0 - head);
+  uint block = uint(int(floor((uv.x - offset) / len)));
+  uint hb = masonry_hash(block * 0x27d4eb2du ^ masonry_hash(course + salt));
+  float a1 = MASONRY_LUMINANCE_VARIATION * (2.0 * masonry_unit(hb) - 1.0);
+  float a2 = MASONRY_HUE_VARIATION * (2.0 * masonry_unit(masonry_hash(hb)) - 1.0);
+  float keep = 1.0 - smoothstep(0.25, 1.0, max(fw.x, fw.y) / h);
+  float lum = 1.0 + keep * a1, hue = keep * a2;
+  float stone = (1.0 - m) * scale, mortar = m * MASONRY_MORTAR_RATIO * scale;
+  return vec3(stone * lum * (1.0 + hue) + mortar, stone * lum + mortar, stone * lum * (1.0 - hue) + mortar);
+}
+
+// The pattern and its coordinates at p: the floor's flagstones on (x, y); stone faces by their
+// geometric normal (the triangle's, from the derivatives: the smoothed normal would turn u = p·t
+// constant around a pier) — steep faces courses along z and blocks along the face's horizontal,
+// vault crowns and ceilings (|n_z| >= MASONRY_VAULT_NZ) blocks on (x, y).
+vec3 masonry(vec3 p, vec3 n, int surface) {
+  vec3 ng = cross(dFdx(p), dFdy(p));
+  float len_ng = length(ng);
+  ng = len_ng > 0.0 ? ng / len_ng : n;
+  if (dot(ng, n) < 0.0) ng = -ng;
+  int pattern;
+  vec2 uv;
+  if (surface == VITRAIL_FLOOR_SURFACE) {
+    pattern = 1;
+    uv = p.xy;
+  } else if (abs(ng.z) >= MASONRY_VAULT_NZ) {
+    pattern = 2;
+    uv = p.xy;
+  } else {
+    pattern = 0;
+    vec3 t = normalize(vec3(-ng.y, ng.x, 0.0));  // cross(up, n): the face's horizontal
+    uv = vec2(dot(p, t), p.z);
+  }
+  return masonry_factor(pattern, uv, fwidth(uv));
+}
+#endif
+
 void main() {
   vec3 n = normalize(v_normal);
   vec3 p = v_world;
@@ -186,13 +262,18 @@ void main() {
     }
   }
 #endif
-  vec3 xyz = v_reflectance / PI * e;
+#ifdef VITRAIL_MASONRY
+  vec3 reflectance = v_reflectance * masonry(p, n, v_surface);
+#else
+  vec3 reflectance = v_reflectance;
+#endif
+  vec3 xyz = reflectance / PI * e;
   o_color = vec4(XYZ_TO_LINEAR_SRGB * xyz, VITRAIL_EFFICACY * xyz.y);
   o_surface = v_surface;
   o_sunlit = sunlit;
 #ifdef VITRAIL_AOV
   // e = (v_sky + u_ambient) + what the sun added: exactly 0 where it added nothing (and sun down).
-  vec3 rho = v_reflectance / PI;
+  vec3 rho = reflectance / PI;
   o_direct = XYZ_TO_LINEAR_SRGB * (rho * (e - (v_sky + u_ambient)));
   o_sky = XYZ_TO_LINEAR_SRGB * (rho * v_sky);
   o_bounce = XYZ_TO_LINEAR_SRGB * (rho * u_ambient);

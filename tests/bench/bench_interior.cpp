@@ -12,6 +12,7 @@
 #include "core/data_path.h"
 #include "core/frame.h"
 #include "core/interior_light.h"
+#include "core/parallel.h"
 #include "tests/bench/bench_main.h"
 
 namespace vitrail {
@@ -69,6 +70,13 @@ void BM_SensorGridSetup(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(SensorGrid(s.reference, floor_sensors(s.reference, state.range(0) / 100.0, 0.0)));
 }
 BENCHMARK(BM_SensorGridSetup)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(3);
+// The same with the exact sky term (far_field 0: Lambert's polygon for every pane, the reference).
+void BM_SensorGridSetupExact(benchmark::State& state) {
+  Setup& s = setup();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(SensorGrid(s.reference, floor_sensors(s.reference, state.range(0) / 100.0, 0.0), 0.0));
+}
+BENCHMARK(BM_SensorGridSetupExact)->Arg(100)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
 
 // Once per scene: the renderer's tessellation and per-vertex sky factors (gpu::InteriorOptions
 // max_edge_m). Arg: the edge bound in dm.
@@ -82,8 +90,25 @@ BENCHMARK(BM_InteriorGeometry)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond)-
 int accuracy_table() {
   Setup& s = setup();
   const InteriorLighting& light = *s.frame.lighting.interior;
-  const SensorGrid grid(s.reference, floor_sensors(s.reference, 0.5, 0.0));
+  const SensorGrid grid(s.reference, floor_sensors(s.reference, 0.5, 0.0), 0.0);  // exact, per pane
   const std::vector<SensorLight> exact = grid.evaluate(light, 4);
+  // The clustered sky term (SensorGrid's default, kSensorClusterFarField) and other criteria against
+  // the exact per-pane form factors: per sensor sky (Y) relative error.
+  for (const double ff : {4.0, 6.0, kSensorClusterFarField, 12.0}) {
+    const SensorGrid clustered(s.reference, grid.sensors(), ff);
+    const std::vector<SensorLight> c = clustered.evaluate(light, 1);
+    std::vector<double> e;
+    for (std::size_t i = 0; i < exact.size(); ++i)
+      if (exact[i].sky.y > 0) e.push_back(std::abs(c[i].sky.y - exact[i].sky.y) / exact[i].sky.y);
+    std::sort(e.begin(), e.end());
+    if (e.empty()) return 1;
+    std::printf("| St. Vitus floor, 21 June 13:00, %zu sensors at 0.5 m | sky, clustered far_field %.0f%s vs every pane exact | "
+                "median %.3f %% | p95 %.3f %% | max %.3f %% | terms per sensor %.1f (exact %.1f) |\n",
+                e.size(), ff, ff == kSensorClusterFarField ? " (default)" : "", 100 * e[e.size() / 2],
+                100 * e[e.size() * 95 / 100], 100 * e.back(),
+                static_cast<double>(clustered.term_count()) / static_cast<double>(clustered.sensors().size()),
+                static_cast<double>(grid.term_count()) / static_cast<double>(grid.sensors().size()));
+  }
   const auto& windows = s.reference.windows();
   std::vector<double> err;
   for (std::size_t i = 0; i < exact.size(); ++i) {
@@ -117,6 +142,35 @@ int accuracy_table() {
   }
   std::sort(derr.begin(), derr.end());
   if (derr.empty() || !(peak > 0)) return 1;
+  // Fewer lobe directions (balanced has 64 per distinct exponent, 4 sun-disk samples) against 256, the
+  // direct light of the 1 m grid: per sensor relative to the brightest, and the grid's direct flux.
+  {
+    const std::vector<Sensor> coarse = floor_sensors(s.reference, 1.0, 0.0);
+    const auto direct_of = [&](int lobe) {
+      const InteriorReference::SunDirections dirs = s.reference.sun_directions(light, 4, lobe);
+      std::vector<double> e(coarse.size());
+      parallel_for(coarse.size(), [&](std::size_t i) { e[i] = s.reference.direct(coarse[i].position, coarse[i].normal, light, dirs).y; });
+      return e;
+    };
+    const std::vector<double> ref = direct_of(256);
+    const double top = *std::max_element(ref.begin(), ref.end());
+    double fref = 0;
+    for (double v : ref) fref += v;
+    for (const int lobe : {8, 16, 32, 64}) {
+      const std::vector<double> e = direct_of(lobe);
+      std::vector<double> d;
+      double f = 0;
+      for (std::size_t i = 0; i < e.size(); ++i) {
+        f += e[i];
+        if (e[i] > 0 || ref[i] > 0) d.push_back(std::abs(e[i] - ref[i]) / top);
+      }
+      std::sort(d.begin(), d.end());
+      if (d.empty() || !(top > 0)) return 1;
+      std::printf("| St. Vitus floor, 21 June 13:00, %zu of %zu sensors at 1 m with direct light | %d lobe directions vs 256 "
+                  "(4 disk samples), direct, of the brightest | median %.4f | p95 %.4f | max %.4f | grid flux %.4f |\n",
+                  d.size(), coarse.size(), lobe, d[d.size() / 2], d[d.size() * 95 / 100], d.back(), f / fref);
+    }
+  }
   std::printf("| St. Vitus floor, 21 June 13:00, %zu sensors with direct light | lobe_spread off vs on, direct, of the "
               "brightest | median %.3f | p95 %.3f | max %.3f | peak on/off %.3f | grid flux off/on %.4f |\n",
               derr.size(), derr[derr.size() / 2], derr[derr.size() * 95 / 100], derr.back(),

@@ -146,6 +146,28 @@ void BM_FrameAovs(benchmark::State& state) {
 }
 BENCHMARK(BM_FrameAovs)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Repetitions(5);
 
+// The knob masonry (docs/interior.md "Masonry", docs/performance.md "Interior"): the balanced frame of
+// the default scene with its interior at 1280×720 from the default view, drawn with the stone flat
+// (arg 0) and as ashlar (arg 1, interior.frag's VITRAIL_MASONRY variant). Process CPU time; run with
+// --benchmark_enable_random_interleaving=true and compare medians.
+void BM_Masonry(benchmark::State& state) {
+  const bool on = state.range(0) != 0;
+  const Frame& f = frame_for("balanced");
+  Setup& s = setup();
+  static Scene scenes[2];
+  scenes[on] = s.scene;
+  scenes[on].fidelity.masonry = on;
+  gpu::Renderer r(scenes[on], s.pipelines["balanced/scene"]->features(), 1280, 720);
+  r.draw(f.lighting);  // llvmpipe compiles the shaders at their first draw: not part of a frame
+  glFinish();
+  for (auto _ : state) {
+    r.draw(f.lighting);
+    glFinish();
+  }
+  state.SetLabel(on ? "masonry" : "flat stone");
+}
+BENCHMARK(BM_Masonry)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Repetitions(5);
+
 // The CPU side of a frame: sun, daylight, sky, occlusion and the per-pane spectral lighting.
 void BM_FrameLighting(benchmark::State& state) {
   const char* preset = kPresets[state.range(0)];

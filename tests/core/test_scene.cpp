@@ -229,6 +229,12 @@ TEST_F(SceneFiles, ErrorsNameLineColumnAndField) {
   EXPECT_NE(error_of("site = \"st-vitus\"\nlatitude = = 3\n").find("s.toml:2:"), std::string::npos);  // toml++ syntax error
   EXPECT_NE(error_of("site = \"st-vitus\"\n" + window + "glass = \"clear-float\"\n[fidelity]\nspectral = 99\n").find("spectral: 99 samples is outside 4..81"),
             std::string::npos);
+  // The interior's boolean knobs name the file, line and column of the user's value.
+  for (const char* knob : {"masonry", "lobe_spread"})
+    EXPECT_NE(error_of("site = \"st-vitus\"\n" + window + "glass = \"clear-float\"\n[fidelity]\n" + knob + " = \"yes\"\n")
+                  .find(":11:" + std::string(knob == std::string("masonry") ? "11" : "15") + ": '" + knob + "' must be true or false"),
+              std::string::npos)
+        << knob;
 }
 
 TEST(Scene, BundledDefaultSceneLoads) {

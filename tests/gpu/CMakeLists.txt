@@ -8,6 +8,7 @@ add_executable(test_gpu
   test_render.cpp
   test_display.cpp
   test_interior_gpu.cpp
+  test_masonry_gpu.cpp
   test_shader_defines.cpp
   test_aov.cpp
 )
