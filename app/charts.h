@@ -44,7 +44,7 @@ struct PaneCurve {
   std::string window;
   std::vector<double> luminance_cd_m2;
   /// The glass's colour: encoded sRGB (0..1) of the light it transmits at normal incidence under D65
-  /// (core/svg_design.h glass_srgb_d65). Derived from the glass id alone, so a merge of shards, which
+  /// (core/glass_colour.h glass_srgb_d65). Derived from the glass id alone, so a merge of shards, which
   /// has the scene, fills the same. Absent: drawn in neutral grey.
   std::optional<Rgb> glass_srgb = std::nullopt;
 };

@@ -7,7 +7,7 @@
 #include "app/image_io.h"
 #include "core/error.h"
 #include "core/scene.h"
-#include "core/svg_design.h"
+#include "core/svg_export.h"
 #include "core/text.h"
 
 namespace vitrail::app {

@@ -12,7 +12,7 @@
 #include "core/error.h"
 #include "core/false_color.h"
 #include "core/sites.h"
-#include "core/svg_design.h"
+#include "core/glass_colour.h"
 
 namespace vitrail::app::gui {
 

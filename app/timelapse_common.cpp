@@ -14,7 +14,7 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "core/svg_design.h"
+#include "core/glass_colour.h"
 #include "core/text.h"
 
 namespace vitrail::app::timelapse {

@@ -43,6 +43,8 @@ add_library(vitrail_core STATIC
   window_geometry.cpp
   windows.cpp
   svg_design.cpp
+  glass_colour.cpp
+  svg_export.cpp
   svg_path.cpp
   civil_time.cpp
   csv.cpp

@@ -18,6 +18,7 @@
 #include "core/scene_toml.h"
 #include "core/sites.h"
 #include "core/spectrum.h"
+#include "core/glass_colour.h"
 #include "core/svg_design.h"
 #include "core/text.h"
 #include "core/toml_guard.h"

@@ -44,23 +44,6 @@ struct SvgOptions {
 /// nullopt for anything else.
 std::optional<double> svg_unit_metres(std::string_view unit);
 
-/// An sRGB colour (encoded, 0..1 per channel) from CSS text: #rgb, #rrggbb, rgb(r, g, b) in 0..255 or
-/// percent, or one of the named colours; nullopt otherwise.
-std::optional<Rgb> parse_css_colour(std::string_view text);
-/// "#rrggbb", lower case.
-std::string css_hex(const Rgb& srgb);
-
-/// CIE Lab (D65 white) of the light a bundled glass transmits at normal incidence under D65.
-Lab glass_lab_d65(std::string_view glass_id);
-/// The glass's transmitted colour under D65 as encoded sRGB, for drawing it (export, charts).
-Rgb glass_srgb_d65(std::string_view glass_id);
-struct GlassMatch {
-  std::string glass;
-  double delta_e = 0;  ///< CIEDE2000 between the fill and the glass's transmitted colour
-};
-/// The bundled glass nearest `srgb` by CIEDE2000 (ties: the first by id).
-GlassMatch nearest_glass(const Rgb& srgb);
-
 struct DesignPane {
   std::string id;     ///< the shape's id attribute, or "p<N>" (N its order among shapes); pieces of one shape "id.1", "id.2", …
   std::string glass;
@@ -93,15 +76,5 @@ struct SvgDesign {
 SvgDesign parse_svg_design(std::string_view text, const std::string& source, const SvgOptions& options);
 /// Reads a design file. Throws InputError.
 SvgDesign load_svg_design(const std::filesystem::path& file, const SvgOptions& options);
-
-struct ExportPane {
-  std::string id;  ///< the pane part of "window/pane"
-  std::string glass;
-  const Polygon* polygon = nullptr;
-};
-/// An SVG of the panes (millimetre user units, width/height in mm, data-glass, fills in the glasses'
-/// transmitted colours, stroke = came) that parse_svg_design reads back to the same panes, ids and
-/// glasses, polygons to 1e-9 m. `title` goes into <title>.
-std::string design_svg(std::span<const ExportPane> panes, double came_width_mm, const std::string& title);
 
 }  // namespace vitrail

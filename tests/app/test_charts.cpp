@@ -22,7 +22,7 @@
 #include "core/error.h"
 #include "core/glass.h"
 #include "core/scene.h"
-#include "core/svg_design.h"
+#include "core/glass_colour.h"
 #include "tests/support/png_decode.h"
 
 namespace vitrail::app {

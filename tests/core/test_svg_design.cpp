@@ -20,7 +20,9 @@
 #include "core/error.h"
 #include "core/glass.h"
 #include "core/scene.h"
+#include "core/glass_colour.h"
 #include "core/svg_design.h"
+#include "core/svg_export.h"
 #include "core/svg_path.h"
 #include "core/windows.h"
 
