@@ -20,6 +20,7 @@ Fidelity Fidelity::preset_named(std::string_view name) {
     f.paint = false;
     f.lobe_spread = false;
     f.masonry = false;
+    f.sky_visibility = false;
   } else if (name == "balanced") {
     // the defaults
   } else if (name == "reference") {
@@ -53,7 +54,8 @@ std::string Fidelity::to_string() const {
          " shadow=" + std::to_string(shadow_samples) + " sun=" + std::to_string(sun_samples) +
          " sky=" + (sky == SkyModel::off ? std::string("off") : "cie(" + std::to_string(sky_type) + ")") +
          " sky_samples=" + std::to_string(sky_samples) + " texture=" + (texture ? "on" : "off") + " paint=" + (paint ? "on" : "off") +
-         " lobe=" + (lobe_spread ? "on" : "off") + " masonry=" + (masonry ? "on" : "off");
+         " lobe=" + (lobe_spread ? "on" : "off") + " masonry=" + (masonry ? "on" : "off") +
+         " sky_vis=" + (sky_visibility ? "on" : "off");
 }
 
 }  // namespace vitrail

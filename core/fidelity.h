@@ -26,12 +26,15 @@ struct Fidelity {
                               ///< < 1000; docs/interior.md "Textured glass"); off in draft: every pane images sharply
   bool masonry = true;        ///< the interior's stone drawn as ashlar courses, joints and blocks (core/masonry.h,
                               ///< docs/interior.md "Masonry"; the area-mean reflectance unchanged); off in draft
+  bool sky_visibility = true; ///< the interior's sky light blocked by piers, jambs and tracery (shadow rays per
+                              ///< sky term, docs/interior.md "Sky visibility"); off in draft: Lambert's unblocked
+                              ///< form factors
 
   /// "balanced" etc.; throws InputError for an unknown preset.
   static Fidelity preset_named(std::string_view name);
   /// Throws InputError naming the knob when one is out of range.
   void validate() const;
-  /// One line, e.g. "preset=balanced solar=spa spectral=16 shadow=16 sun=4 sky=cie(12) sky_samples=64 texture=on paint=on lobe=on masonry=on".
+  /// One line, e.g. "preset=balanced solar=spa spectral=16 shadow=16 sun=4 sky=cie(12) sky_samples=64 texture=on paint=on lobe=on masonry=on sky_vis=on".
   std::string to_string() const;
 };
 

@@ -231,7 +231,58 @@ Xyz InteriorReference::direct(glm::dvec3 p, glm::dvec3 n, const InteriorLighting
   return direct(p, n, light, sun_directions(light, sun_samples));
 }
 
-Xyz InteriorReference::sky(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& light) const {
+int sky_visibility_grid(double omega) {
+  if (!(omega > 0)) return 1;
+  const double m = std::ceil(std::sqrt(omega / kSkyVisibilitySolidAngle));
+  return static_cast<int>(std::clamp(m, 1.0, static_cast<double>(kSkyVisibilityMaxGrid)));
+}
+
+bool InteriorReference::sees_glass(glm::dvec3 p, glm::dvec3 q) const {
+  const glm::dvec3 d = q - p;
+  const double t = glm::length(d);
+  if (!(t > 2e-3)) return true;
+  return !interior_->occluded(p, d / t, 1e-4, t - 1e-3);
+}
+
+double InteriorReference::pane_visibility(glm::dvec3 p, glm::dvec3 n, std::size_t pane, double omega) const {
+  const Pane& pn = scene_.panes[pane];
+  const InteriorWindow& win = windows_[static_cast<std::size_t>(pn.window)];
+  const int m = sky_visibility_grid(omega);
+  glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+  for (glm::dvec2 q : pn.polygon) {
+    lo = glm::min(lo, q);
+    hi = glm::max(hi, q);
+  }
+  double all = 0, seen = 0;
+  const auto sample = [&](glm::dvec2 uv) {
+    const glm::dvec3 q = win.to_world(uv), d = q - p;
+    const double r2 = glm::dot(d, d);
+    if (!(r2 > 0)) return;
+    const double r = std::sqrt(r2);
+    const double w = std::max(0.0, glm::dot(n, d) / r) * std::max(0.0, glm::dot(win.n, d) / r) / r2;
+    if (!(w > 0)) return;
+    all += w;
+    if (sees_glass(p, q)) seen += w;
+  };
+  bool any = false;
+  if (m == 1 && contains(pn.polygon, centroid(pn.polygon))) {
+    // One ray: toward the area centroid (a lancet's arched pane: not its bounds' centre).
+    sample(centroid(pn.polygon));
+    return all > 0 && seen < all ? seen / all : 1.0;
+  }
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i) {
+      const glm::dvec2 uv{lo.x + (hi.x - lo.x) * (i + 0.5) / m, lo.y + (hi.y - lo.y) * (j + 0.5) / m};
+      if (!contains(pn.polygon, uv)) continue;
+      any = true;
+      sample(uv);
+    }
+  if (!any) sample(centroid(pn.polygon));
+  // Every point seen: exactly 1 (seen == all), so an unblocked pane keeps Lambert's exact value.
+  return all > 0 && seen < all ? seen / all : 1.0;
+}
+
+Xyz InteriorReference::sky_unblocked(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& light) const {
   Xyz e;
   std::vector<glm::dvec3> world;
   for (std::size_t k = 0; k < scene_.panes.size(); ++k) {
@@ -243,6 +294,25 @@ Xyz InteriorReference::sky(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& l
     world.clear();
     for (glm::dvec2 q : pane.polygon) world.push_back(win.to_world(q));
     e = sum(e, scaled(projected_solid_angle(p, n, world), l));
+  }
+  return e;
+}
+
+Xyz InteriorReference::sky(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& light) const {
+  if (!scene_.fidelity.sky_visibility) return sky_unblocked(p, n, light);
+  Xyz e;
+  std::vector<glm::dvec3> world;
+  for (std::size_t k = 0; k < scene_.panes.size(); ++k) {
+    const Pane& pane = scene_.panes[k];
+    const InteriorWindow& win = windows_[static_cast<std::size_t>(pane.window)];
+    if (!(glm::dot(p - win.center, win.n) < 0)) continue;
+    const Xyz& l = light.pane_sky[k];
+    if (l.x == 0 && l.y == 0 && l.z == 0) continue;
+    world.clear();
+    for (glm::dvec2 q : pane.polygon) world.push_back(win.to_world(q));
+    const double omega = projected_solid_angle(p, n, world);
+    if (!(omega > 0)) continue;
+    e = sum(e, scaled(omega * pane_visibility(p, n, k, omega), l));
   }
   return e;
 }
@@ -318,6 +388,11 @@ SensorGrid::SensorGrid(const InteriorReference& reference, std::vector<Sensor> s
   // Per window its tree (clustered form only): split the panes at the median of the longer extent of
   // their centroids, recursively; a parent's diameter bounds its children's spheres.
   std::vector<std::int32_t> root(reference.windows().size(), -1);
+  // Per cluster its panes as a range of `order` (the trees' leaf order: a node's panes are contiguous),
+  // for the sky visibility's rays.
+  std::vector<std::int32_t> order;
+  std::vector<std::array<std::size_t, 2>> range(panes, {0, 0});
+  std::size_t base = 0;  // the window's offset in `order`
   const auto build = [&](auto&& self, std::vector<std::int32_t>& ids, std::size_t lo, std::size_t hi) -> std::int32_t {
     if (hi - lo == 1) return ids[lo];
     glm::dvec3 bmin(std::numeric_limits<double>::infinity()), bmax(-std::numeric_limits<double>::infinity());
@@ -343,13 +418,37 @@ SensorGrid::SensorGrid(const InteriorReference& reference, std::vector<Sensor> s
     centre.push_back(c);
     diameter.push_back(d);
     window.push_back(window[ua]);
+    range.push_back({base + lo, base + hi});
     return static_cast<std::int32_t>(node_area_.size() - 1);
   };
   if (far_field > 0)
     for (std::size_t w = 0; w < scene.windows.size(); ++w) {
       std::vector<std::int32_t> ids(scene.windows[w].panes.begin(), scene.windows[w].panes.end());
+      base = order.size();
       if (!ids.empty()) root[w] = build(build, ids, 0, ids.size());
+      order.insert(order.end(), ids.begin(), ids.end());  // the final leaf order: children permute within their range
     }
+  const bool visibility = scene.fidelity.sky_visibility;
+  // A cluster's visible fraction seen from the sensor (SensorGrid's comment in interior_light.h).
+  const auto cluster_visibility = [&](const Sensor& s, std::size_t k, double omega, const InteriorWindow& win) {
+    const std::size_t lo = range[k][0], count = range[k][1] - range[k][0];
+    const double want = std::clamp(std::ceil(omega / kSkyVisibilitySolidAngle), static_cast<double>(kSkyVisibilityClusterMin),
+                                   static_cast<double>(kSkyVisibilityClusterMax));
+    const std::size_t rays = std::min(count, static_cast<std::size_t>(want));
+    double all = 0, seen = 0;
+    for (std::size_t j = 0; j < rays; ++j) {
+      const auto pane = static_cast<std::size_t>(order[lo + (2 * j + 1) * count / (2 * rays)]);
+      const glm::dvec3 d = centre[pane] - s.position;
+      const double r2 = glm::dot(d, d);
+      if (!(r2 > 0)) continue;
+      const double r = std::sqrt(r2);
+      const double w = node_area_[pane] * std::max(0.0, glm::dot(s.normal, d) / r) * std::max(0.0, glm::dot(win.n, d) / r) / r2;
+      if (!(w > 0)) continue;
+      all += w;
+      if (reference.sees_glass(s.position, centre[pane])) seen += w;
+    }
+    return all > 0 && seen < all ? seen / all : 1.0;
+  };
   VITRAIL_CHECK_OP(node_area_.size(), <, std::size_t{1} << 31);
 
   std::vector<std::vector<SkyTerm>> per(sensors_.size());
@@ -357,7 +456,8 @@ SensorGrid::SensorGrid(const InteriorReference& reference, std::vector<Sensor> s
     const Sensor& s = sensors_[i];
     std::vector<SkyTerm>& out = per[i];
     const auto exact = [&](std::size_t k) {
-      const double f = projected_solid_angle(s.position, s.normal, world[k]);
+      double f = projected_solid_angle(s.position, s.normal, world[k]);
+      if (f > 0 && visibility) f *= reference.pane_visibility(s.position, s.normal, k, f);
       if (f > 0) out.push_back({static_cast<std::uint32_t>(k), static_cast<float>(f)});
     };
     if (!(far_field > 0)) {
@@ -379,7 +479,9 @@ SensorGrid::SensorGrid(const InteriorReference& reference, std::vector<Sensor> s
         const double r = glm::length(d);
         if (r > far_field * diameter[k]) {
           const glm::dvec3 u = d / r;
-          const double f = node_area_[k] * std::max(0.0, glm::dot(s.normal, u)) * std::max(0.0, glm::dot(win.n, u)) / (r * r);
+          double f = node_area_[k] * std::max(0.0, glm::dot(s.normal, u)) * std::max(0.0, glm::dot(win.n, u)) / (r * r);
+          if (f > 0 && visibility)
+            f *= k < panes ? reference.pane_visibility(s.position, s.normal, k, f) : cluster_visibility(s, k, f, win);
           if (f > 0) out.push_back({static_cast<std::uint32_t>(k), static_cast<float>(f)});
         } else if (node_child_[k][0] < 0) {
           exact(k);

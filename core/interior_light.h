@@ -10,8 +10,11 @@
 //    directions are drawn over the sun's disk convolved with the glass's forward lobe (V·L′)ⁿ instead
 //    (lobe_directions), one set per distinct n, each counting only the panes of that n (docs/interior.md
 //    "Textured glass");
-//  - sky light through the windows: per pane, its transmitted radiance times the pane's exact
-//    projected solid angle (Lambert's formula, interior_geometry.h), with no blocking;
+//  - sky light through the windows: per pane, its transmitted radiance (sky and ground light,
+//    pane_lighting.h) times the pane's exact projected solid angle (Lambert's formula,
+//    interior_geometry.h) times, with fidelity sky_visibility, the pane's visible fraction from the
+//    point: shadow rays through the interior mesh toward stratified points of the pane, weighted by
+//    the form-factor kernel cos θ_p cos θ_s / r² (pane_visibility; exactly 1 when nothing blocks);
 //  - the interreflected light: InteriorLighting::interreflected (the split-flux estimate).
 // These are what the GPU's real-time approximations are measured against (docs/accuracy.md).
 #include <array>
@@ -79,8 +82,20 @@ public:
   /// and nothing of the building beyond it (what direct_along() checks), or −1 (no glass, a came, or
   /// blocked). Independent of the light: the year's per-sensor sun table (core/annual.cpp).
   int sunlit_pane(glm::dvec3 p, glm::dvec3 d) const;
-  /// Sky irradiance (XYZ, W m⁻²) through every pane, exact per-pane form factors, no blocking.
+  /// Sky irradiance (XYZ, W m⁻²) through every pane: exact per-pane form factors times, with the
+  /// scene's fidelity sky_visibility, each pane's visible fraction (pane_visibility); else no blocking.
   Xyz sky(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& light) const;
+  /// The same with no blocking whatever the knob: Lambert's exact form factors alone.
+  Xyz sky_unblocked(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& light) const;
+  /// The visible fraction of pane k seen from p (normal n) whose exact Ω⊥ is `omega`: over the cell
+  /// centres inside the pane of an m × m grid on its (u, v) bounds, m = sky_visibility_grid(omega)
+  /// (for m = 1, or when no centre is inside, the area centroid alone), Σ w V / Σ w with
+  /// w = max(0, cos θ_p) max(0, cos θ_s) / r²
+  /// and V whether sees_glass(); exactly 1 when every point is seen (or every w is 0). Deterministic.
+  double pane_visibility(glm::dvec3 p, glm::dvec3 n, std::size_t pane, double omega) const;
+  /// Whether nothing of the interior lies on the segment from p to q, a point of a window's glass,
+  /// up to 1 mm before it (the direct term's rule: tracery starts 5 mm inside the glass).
+  bool sees_glass(glm::dvec3 p, glm::dvec3 q) const;
   /// The first interior surface along a ray: its triangle and distance.
   std::optional<RayScene::Hit> intersect(glm::dvec3 origin, glm::dvec3 direction) const;
 
@@ -105,6 +120,18 @@ private:
   Xyz direct_sum(glm::dvec3 p, glm::dvec3 n, const std::vector<glm::dvec3>& dirs, const InteriorLighting& light,
                  double lobe) const;
 };
+
+/// Sky visibility (fidelity sky_visibility, docs/interior.md "Sky visibility"): a pane or cluster
+/// term gets about one shadow ray per this much of its projected solid angle (sr), at least one.
+inline constexpr double kSkyVisibilitySolidAngle = 1e-3;
+/// A cluster term's rays: at least this many (or its pane count), at most kSkyVisibilityClusterMax.
+inline constexpr std::size_t kSkyVisibilityClusterMin = 4;
+inline constexpr std::size_t kSkyVisibilityClusterMax = 64;
+/// A pane's sample grid has at most this many cells per axis (256 rays).
+inline constexpr int kSkyVisibilityMaxGrid = 16;
+/// The cells per axis of a pane's visibility grid for Ω⊥ = omega: ⌈√(omega / kSkyVisibilitySolidAngle)⌉
+/// within [1, kSkyVisibilityMaxGrid].
+int sky_visibility_grid(double omega);
 
 /// A sensor point of the floor grid.
 struct Sensor {
@@ -133,7 +160,13 @@ struct SensorLight {
 inline constexpr double kSensorClusterFarField = 8.0;
 
 /// Sensors with what does not change over a day cached: each sensor's sky term as a short list of
-/// (node, Ω⊥) terms, so an instant costs the direct rays and one multiply-add per term.
+/// (node, Ω⊥ · V) terms, so an instant costs the direct rays and one multiply-add per term. V, with
+/// the scene's fidelity sky_visibility (else 1): a pane's term its pane_visibility() (the
+/// reference's, so far_field 0 is InteriorReference::sky); a cluster's, over n = ⌈Ω⊥ /
+/// kSkyVisibilitySolidAngle⌉ of its panes (within [kSkyVisibilityClusterMin, kSkyVisibilityClusterMax]
+/// and at most its pane count, evenly spaced in the tree's order), the
+/// kernel-weighted share (w = A cos θ_p cos θ_s / r² at each pane's centroid) of those whose centroid
+/// sees_glass().
 ///
 /// The nodes: node k < panes is pane k; the others are clusters, per window a binary tree over its
 /// panes (split at the median of the longer extent of the panes' centroids). A node has the area A

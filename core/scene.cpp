@@ -535,7 +535,7 @@ struct Reader {
   Fidelity fidelity(const toml::table& t) const {
     static const std::vector<std::string> keys = {"preset", "solar", "spectral", "shadow_samples", "sun_samples",
                                                   "sky", "sky_type", "sky_samples", "texture", "paint", "lobe_spread",
-                                                  "masonry"};
+                                                  "masonry", "sky_visibility"};
     check_keys(file, t, keys, "[fidelity]");
     Fidelity f = located(t, "preset", [&] { return Fidelity::preset_named(string(file, t, "preset").value_or("balanced")); });
     if (const auto s = string(file, t, "solar")) f.solar = located(t, "solar", [&] { return parse_solar_algorithm(*s); });
@@ -567,6 +567,10 @@ struct Reader {
     if (const toml::node* x = t.get("masonry")) {  // ashlar on the interior's stone (core/masonry.h), on except in draft
       if (!x->is_boolean()) fail(x->source(), "'masonry' must be true or false");
       f.masonry = x->as_boolean()->get();
+    }
+    if (const toml::node* x = t.get("sky_visibility")) {  // piers and tracery block the interior's sky light, on except in draft
+      if (!x->is_boolean()) fail(x->source(), "'sky_visibility' must be true or false");
+      f.sky_visibility = x->as_boolean()->get();
     }
     if (const toml::node* x = t.get("texture")) {  // the glasses' texture (GlassTexture), on except in draft
       if (!x->is_boolean()) fail(x->source(), "'texture' must be true or false");
