@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <string>
 
 #include "app/scene_option.h"
 #include "app/commands.h"
@@ -13,10 +14,12 @@
 #include "app/sensor_output.h"
 #include "app/sky_option.h"
 #include "app/sun_option.h"
+#include "core/bounce_reference.h"
 #include "core/error.h"
 #include "core/frame.h"
 #include "core/illuminance.h"
 #include "core/interior_light.h"
+#include "core/parallel.h"
 #include "core/scene.h"
 #include "core/spectrum.h"
 #include "vitrail/version.h"
@@ -32,6 +35,8 @@ struct IlluminanceOptions {
   std::string format = "csv";
   int samples = 4;
   bool exact = false;  // the sky term per pane, Lambert's polygon (else SensorGrid's clustered form)
+  int bounce_rays = 0;  // > 0: the interreflected column from the Embree bounce reference, this many rays
+  int bounces = 1;
   SkyOptions sky;
 };
 
@@ -46,6 +51,10 @@ void run(const IlluminanceOptions& o) {
     throw InputError("--format '" + o.format + "': expected csv, png or exr");
   if (o.format != "csv" && !o.out) throw InputError("--format " + o.format + " needs --out FILE");
   if (o.samples < 1 || o.samples > 256) throw InputError("--samples must be 1..256 sun-disk directions");
+  if (o.bounce_rays < 0 || o.bounce_rays > 65536)
+    throw InputError("--bounce-reference " + std::to_string(o.bounce_rays) + ": expected 1..65536 rays per sensor");
+  if (o.bounces < 1 || o.bounces > 10) throw InputError("--bounces " + std::to_string(o.bounces) + ": expected 1..10");
+  if (o.bounces != 1 && o.bounce_rays == 0) throw InputError("--bounces needs --bounce-reference N");
   const Scene scene = load_chosen_scene(o.scene);
   if (!scene.interior)
     throw InputError(scene.file.string() + ": the scene has no [interior] mesh, so it has no floor to sample");
@@ -57,7 +66,18 @@ void run(const IlluminanceOptions& o) {
   const InteriorReference reference(scene);
   const SensorGrid grid(reference, floor_sensors(reference, o.grid, o.height), o.exact ? 0.0 : kSensorClusterFarField);
   if (grid.sensors().empty()) throw InputError(scene.file.string() + ": no floor found under the sensor grid");
-  const std::vector<SensorLight> light = grid.evaluate(*frame.lighting.interior, o.samples);
+  std::vector<SensorLight> light = grid.evaluate(*frame.lighting.interior, o.samples);
+  if (o.bounce_rays > 0) {
+    // The interreflected light from the bounce reference (core/bounce_reference.h) instead of the
+    // uniform split-flux estimate.
+    const BounceReference bounce(reference, *frame.lighting.interior, o.samples);
+    BounceOptions bo;
+    bo.rays = o.bounce_rays;
+    bo.bounces = o.bounces;
+    parallel_for(light.size(), [&](std::size_t i) {
+      light[i].interreflected = bounce.irradiance(grid.sensors()[i].position, grid.sensors()[i].normal, bo).irradiance;
+    });
+  }
   const auto lux = [](const Xyz& e) { return sensor_lux(e); };
 
   if (o.format == "csv") {
@@ -132,6 +152,10 @@ void add_illuminance_command(CLI::App& app) {
   cmd->add_option("--format", o->format, "csv, png (false-colour plan) or exr")->capture_default_str();
   cmd->add_option("--samples", o->samples, "Directions over the sun's disk per sensor (1..256)")->capture_default_str();
   cmd->add_option("--out", o->out, "Output file (default for csv: standard output)");
+  cmd->add_option("--bounce-reference", o->bounce_rays,
+                  "interreflected_lux from the Embree bounce reference with N hemisphere rays per sensor (slow; "
+                  "default: the uniform split-flux estimate)");
+  cmd->add_option("--bounces", o->bounces, "Diffuse bounces of --bounce-reference (1..10)")->capture_default_str();
   cmd->add_flag("--exact", o->exact, "Sky term from every pane's exact form factor (the reference; default: far panes clustered, p95 error 0.16 %)");
   add_sky_options(*cmd, o->sky);
   cmd->callback([o] { run(*o); });

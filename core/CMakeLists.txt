@@ -1,6 +1,7 @@
 # core: physics and geometry in double precision. No OpenGL, no window system.
 add_library(vitrail_core STATIC
   annual.cpp
+  bounce_reference.cpp
   data_path.cpp
   daylight.cpp
   deltat.cpp

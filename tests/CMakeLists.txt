@@ -25,6 +25,7 @@ add_executable(test_core
   core/test_exposure.cpp
   core/test_interior.cpp
   core/test_interior_lobe.cpp
+  core/test_bounce_reference.cpp
   core/test_sensor_grid.cpp
   core/test_sky_visibility.cpp
   core/test_sky_light.cpp

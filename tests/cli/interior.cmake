@@ -18,6 +18,14 @@ vitrail_cli_test(cli_illuminance_bad_grid ARGS illuminance ${SCENES}/box_room.to
 vitrail_cli_test(cli_illuminance_png_needs_out ARGS illuminance ${SCENES}/box_room.toml --sun 180,30 --format png RC 2
   STDERR "--format png needs --out FILE")
 vitrail_cli_test(cli_illuminance_needs_one ARGS illuminance ${SCENES}/box_room.toml RC 2 STDERR "exactly one of --time")
+# --bounce-reference: the interreflected column from the Embree bounce (core/bounce_reference.h), not
+# the uniform split-flux (510 lx here): the south floor sensor off the pool gets about 97 lx.
+vitrail_cli_test(cli_illuminance_bounce_reference ARGS illuminance ${SCENES}/box_room.toml --sun 180,60 --grid 2
+  --bounce-reference 256 STDOUT "\n-3\\.000,-3\\.000,0\\.001,[0-9.]+,0,[0-9.]+,[0-9][0-9]\\.[0-9]+,")
+vitrail_cli_test(cli_illuminance_bounces_need_reference ARGS illuminance ${SCENES}/box_room.toml --sun 180,60 --bounces 3 RC 2
+  STDERR "--bounces needs --bounce-reference N")
+vitrail_cli_test(cli_illuminance_bad_bounce_reference ARGS illuminance ${SCENES}/box_room.toml --sun 180,60
+  --bounce-reference -3 RC 2 STDERR "--bounce-reference -3: expected 1\\.\\.65536 rays per sensor")
 vitrail_cli_test(cli_render_bad_view ARGS render --time 2026-06-21T12:00:00 --view flor --out ${ILLUMINANCE_OUT}/x.png RC 2
   STDERR "--view 'flor': the scene has the views default, windows, floor, plan \\(did you mean 'floor'")
 vitrail_cli_test(cli_render_bad_haze ARGS render --time 2026-06-21T12:00:00 --haze fog --out ${ILLUMINANCE_OUT}/x.png RC 2
