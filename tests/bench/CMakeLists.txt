@@ -1,6 +1,6 @@
 # Google Benchmark programs; results are copied into docs/performance.md as ratios from one run.
 find_package(benchmark CONFIG REQUIRED)
-foreach(name bench_solar bench_optics bench_occlusion bench_interior bench_svg)
+foreach(name bench_solar bench_optics bench_occlusion bench_interior bench_svg bench_sky_visibility)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE vitrail_core benchmark::benchmark vitrail_options)
 endforeach()

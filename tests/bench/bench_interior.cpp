@@ -3,11 +3,16 @@
 // sky term (one source per window) against the exact per-pane form factors.
 //   build/release/tests/bench/bench_interior --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //   build/release/tests/bench/bench_interior --accuracy
+//   build/release/tests/bench/bench_interior --bounce 64   (the split-flux against the bounce reference)
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
 
 #include <glm/geometric.hpp>
 
+#include "core/bounce_reference.h"
 #include "core/civil_time.h"
 #include "core/data_path.h"
 #include "core/frame.h"
@@ -181,7 +186,131 @@ int accuracy_table() {
   return 0;
 }
 
+// --bounce [RAYS]: the real-time split-flux interreflection (one number per frame,
+// InteriorLighting::interreflected) against the Embree bounce reference (core/bounce_reference.h)
+// with 1 and 3 bounces, RAYS hemisphere directions per point (default 256), on St. Vitus at two
+// instants: floor sensors of a 6 m grid, and vault and wall points found by rays from them.
+int bounce_table(int rays) {
+  Setup& s = setup();
+  const InteriorReference& ref = s.reference;
+  const Interior& in = *s.scene.interior;
+  struct Point {
+    glm::dvec3 p, n;
+    const char* kind;
+  };
+  std::vector<Point> points;
+  const std::vector<Sensor> floor = floor_sensors(ref, 6.0, 0.0);
+  // A surface point along a ray from a sensor, its normal facing the sensor, unless the ray leaves
+  // through the glass first.
+  const auto surface = [&](glm::dvec3 o, glm::dvec3 d, const char* kind) {
+    const auto hit = ref.intersect(o, d);
+    if (!hit) return;
+    double t_glass = 0;
+    if (ref.exit_pane(o, d, &t_glass) != -1 && t_glass < hit->t) return;
+    const std::uint32_t* t = &in.mesh.triangles[3 * static_cast<std::size_t>(hit->triangle)];
+    const glm::dvec3 a(in.mesh.vertices[t[0]]), b(in.mesh.vertices[t[1]]), c(in.mesh.vertices[t[2]]);
+    glm::dvec3 ng = glm::normalize(glm::cross(b - a, c - a));
+    if (glm::dot(ng, d) > 0) ng = -ng;
+    points.push_back({o + hit->t * d + 1e-3 * ng, ng, kind});
+  };
+  for (std::size_t i = 0; i < floor.size(); ++i) {
+    points.push_back({floor[i].position, floor[i].normal, "floor"});
+    if (i % 2 == 0) surface(floor[i].position, {0, 0, 1}, "vault");
+    const glm::dvec3 side[4] = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
+    if (i % 2 == 1) surface(floor[i].position + glm::dvec3(0, 0, 2.0), side[(i / 2) % 4], "wall");
+  }
+  const Zone zone = Zone::parse(s.scene.site.zone);
+  for (const char* when : {"2026-06-21T13:00:00", "2026-12-16T12:00:00"}) {
+    const Frame frame = s.pipeline.at(parse_iso8601(when, zone));
+    const InteriorLighting& light = *frame.lighting.interior;
+    const BounceReference bounce(ref, light, 4);
+    std::vector<double> first(points.size()), one(points.size()), three(points.size()), se1(points.size());
+    const std::clock_t cf = std::clock();
+    parallel_for(points.size(), [&](std::size_t i) { first[i] = bounce.first_light(points[i].p, points[i].n).y; });
+    BounceOptions o;
+    o.rays = rays;
+    const std::clock_t c0 = std::clock();
+    parallel_for(points.size(), [&](std::size_t i) {
+      const BounceResult r = bounce.irradiance(points[i].p, points[i].n, o);
+      one[i] = r.irradiance.y;
+      se1[i] = r.standard_error.y;
+    });
+    const std::clock_t c1 = std::clock();
+    o.bounces = 3;
+    parallel_for(points.size(), [&](std::size_t i) { three[i] = bounce.irradiance(points[i].p, points[i].n, o).irradiance.y; });
+    const std::clock_t c2 = std::clock();
+    const double split = light.interreflected.y;
+    // The check of the first light at path vertices: its area mean over the interior (2000 points
+    // drawn by area over the triangles, mesh normals toward the air) against Φ / A, all the flux
+    // through the glass landing on the stone.
+    {
+      std::vector<double> cum(in.mesh.triangle_count());
+      double area = 0;
+      for (std::size_t t = 0; t < cum.size(); ++t) {
+        const std::uint32_t* v = &in.mesh.triangles[3 * t];
+        const glm::dvec3 a(in.mesh.vertices[v[0]]), b(in.mesh.vertices[v[1]]), c(in.mesh.vertices[v[2]]);
+        cum[t] = area += glm::length(glm::cross(b - a, c - a)) / 2;
+      }
+      constexpr std::size_t kDraws = 2000;
+      std::vector<double> f(kDraws);
+      parallel_for(kDraws, [&](std::size_t k) {
+        const double u = (static_cast<double>(k) + 0.5) / kDraws * area;
+        const std::size_t t = static_cast<std::size_t>(std::lower_bound(cum.begin(), cum.end(), u) - cum.begin());
+        const std::uint32_t* v = &in.mesh.triangles[3 * std::min(t, cum.size() - 1)];
+        const glm::dvec3 a(in.mesh.vertices[v[0]]), b(in.mesh.vertices[v[1]]), c(in.mesh.vertices[v[2]]);
+        const double r1 = std::sqrt(std::fmod(0.7548776662 * static_cast<double>(k) + 0.3, 1.0));
+        const double r2 = std::fmod(0.5698402910 * static_cast<double>(k) + 0.7, 1.0);
+        const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
+        const glm::dvec3 x = (1 - r1) * a + r1 * (1 - r2) * b + r1 * r2 * c + 1e-3 * n;
+        f[k] = bounce.first_light(x, n).y;
+      });
+      double mean = 0;
+      for (double v : f) mean += v / kDraws;
+      std::printf("| St. Vitus, %.10s | first light, area mean of %zu surface points %.1f lx | flux through the glass / "
+                  "interior area %.1f lx | split-flux %.1f lx (rho %.3f, area %.0f m2) |\n",
+                  when, kDraws, kMaxLuminousEfficacy * mean, kMaxLuminousEfficacy * light.transmitted_flux.y / in.area_m2,
+                  kMaxLuminousEfficacy * split, in.mean_reflectance[1], in.area_m2);
+    }
+    for (const char* kind : {"floor", "vault", "wall", "all"}) {
+      std::vector<double> e1, e3, share1, share3, se, gain;
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        if (std::strcmp(kind, "all") != 0 && std::strcmp(kind, points[i].kind) != 0) continue;
+        if (one[i] > 0) e1.push_back(std::abs(split - one[i]) / one[i]);
+        if (three[i] > 0) e3.push_back(std::abs(split - three[i]) / three[i]);
+        if (one[i] > 0) se.push_back(se1[i] / one[i]);
+        if (one[i] > 0) gain.push_back(three[i] / one[i]);
+        share1.push_back(first[i] + one[i] > 0 ? one[i] / (first[i] + one[i]) : 0);
+        share3.push_back(first[i] + three[i] > 0 ? three[i] / (first[i] + three[i]) : 0);
+      }
+      for (auto* v : {&e1, &e3, &share1, &share3, &se, &gain}) std::sort(v->begin(), v->end());
+      if (e1.empty() || e3.empty()) continue;
+      const auto q = [](const std::vector<double>& v, double f) { return v[static_cast<std::size_t>(f * static_cast<double>(v.size() - 1))]; };
+      std::printf("| St. Vitus %s, %.10s, %zu points | split-flux %.1f lx vs 1 bounce: median %.0f %%, p95 %.0f %%, max %.0f %% | "
+                  "vs 3 bounces: median %.0f %%, p95 %.0f %%, max %.0f %% | 3/1 bounces median %.2f (p5 %.2f, p95 %.2f) | "
+                  "bounce share of total, 1: median %.1f %% p95 %.1f %%; 3: median %.1f %% p95 %.1f %% | "
+                  "1-bounce std error median %.1f %% |\n",
+                  kind, when, share1.size(), kMaxLuminousEfficacy * split, 100 * q(e1, 0.5), 100 * q(e1, 0.95), 100 * e1.back(),
+                  100 * q(e3, 0.5), 100 * q(e3, 0.95), 100 * e3.back(), q(gain, 0.5), q(gain, 0.05), q(gain, 0.95),
+                  100 * q(share1, 0.5), 100 * q(share1, 0.95), 100 * q(share3, 0.5), 100 * q(share3, 0.95), 100 * q(se, 0.5));
+    }
+    const auto per_point = [&](std::clock_t a, std::clock_t b) {
+      return static_cast<double>(b - a) / CLOCKS_PER_SEC / static_cast<double>(points.size());
+    };
+    std::vector<double> lobes;
+    for (double n : ref.pane_lobes())
+      if (n > 0 && std::find(lobes.begin(), lobes.end(), n) == lobes.end()) lobes.push_back(n);
+    std::printf("| cost, %d rays per point, %zu panes, %zu distinct lobes | first light %.5f CPU s per vertex | 1 bounce %.3f CPU s "
+                "per point | 3 bounces %.3f CPU s per point |\n",
+                rays, s.scene.panes.size(), lobes.size(), per_point(cf, c0), per_point(c0, c1), per_point(c1, c2));
+  }
+  return 0;
+}
+
 }  // namespace
 }  // namespace vitrail
 
-int main(int argc, char** argv) { return vitrail::bench::main(argc, argv, vitrail::accuracy_table); }
+int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--bounce") == 0) return vitrail::bounce_table(i + 1 < argc ? std::atoi(argv[i + 1]) : 256);
+  return vitrail::bench::main(argc, argv, vitrail::accuracy_table);
+}
