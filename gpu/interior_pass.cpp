@@ -45,7 +45,7 @@ void put(float* out, glm::dvec3 v, double w) {
 // The masonry's constants (core/masonry.h) for interior.frag's VITRAIL_MASONRY variant.
 std::string masonry_defines() {
   std::string out = "#define VITRAIL_MASONRY 1\n";
-  char line[200];
+  char line[512];  // the longest, a pattern's four defines, is about 200 characters
   const auto def = [&](const char* name, double v) {
     std::snprintf(line, sizeof line, "#define %s %.9g\n", name, v);
     out += line;
