@@ -43,6 +43,7 @@ add_library(vitrail_core STATIC
   toml_guard.cpp
   window_geometry.cpp
   windows.cpp
+  window_visibility.cpp
   svg_design.cpp
   glass_colour.cpp
   svg_export.cpp

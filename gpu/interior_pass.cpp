@@ -10,9 +10,11 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/error.h"
+#include "core/interior_light.h"
 #include "core/masonry.h"
 #include "core/occlusion.h"
 #include "core/polygon.h"
+#include "core/window_visibility.h"
 #include "gpu/shader_defines.h"
 
 #include "vitrail/shaders.h"
@@ -138,6 +140,8 @@ InteriorPass::InteriorPass(const Scene& scene, const InteriorOptions& options, b
     throw InputError("interior sun samples must be 1.." + std::to_string(kMaxSunSamples));
   if (options.pcf_taps != 1 && options.pcf_taps != 4 && options.pcf_taps != 8)
     throw InputError("interior shadow taps must be 1, 4 or 8");
+  // The sky factors with blocking by piers, walls and tracery (fidelity sky_visibility; once per scene).
+  if (scene.fidelity.sky_visibility) apply_window_visibility(InteriorReference(scene), geometry_);
   vertices_.set_data(geometry_.vertices);
   indices_.set_data(geometry_.indices);
   constexpr GLsizei stride = sizeof(InteriorVertex);

@@ -28,6 +28,7 @@ add_executable(test_core
   core/test_bounce_reference.cpp
   core/test_sensor_grid.cpp
   core/test_sky_visibility.cpp
+  core/test_window_visibility.cpp
   core/test_sky_light.cpp
   core/test_epw.cpp
   core/test_svg_design.cpp

@@ -13,8 +13,10 @@
 #include "core/civil_time.h"
 #include "core/data_path.h"
 #include "core/frame.h"
+#include "core/interior_geometry.h"
 #include "core/interior_light.h"
 #include "core/parallel.h"
+#include "core/window_visibility.h"
 #include "tests/bench/bench_main.h"
 
 namespace vitrail {
@@ -43,6 +45,19 @@ void BM_SkyVisibilitySetup(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(SensorGrid(ref, floor_sensors(ref, 0.5, 0.0)));
 }
 BENCHMARK(BM_SkyVisibilitySetup)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
+
+// Once per scene, the renderer's interior (InteriorPass): the tessellation with its per-vertex sky
+// factors (edges <= 2 m, the balanced max_edge_m), Arg 0: alone (knob off), 1: then times the
+// windows' visibility from every vertex (apply_window_visibility, knob on).
+void BM_RendererSkyFactors(benchmark::State& state) {
+  Setup& s = setup();
+  for (auto _ : state) {
+    InteriorGeometry g = build_interior_geometry(s.on, s.ref_on.windows(), 2.0);
+    if (state.range(0)) apply_window_visibility(s.ref_on, g);
+    benchmark::DoNotOptimize(g);
+  }
+}
+BENCHMARK(BM_RendererSkyFactors)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
 
 struct Stats {
   std::size_t n = 0;
@@ -92,26 +107,36 @@ int accuracy_table() {
   const SensorGrid exact(s.ref_on, few, 0.0), clustered(s.ref_on, few);
   const std::vector<SensorLight> e = exact.evaluate(light, 1), c = clustered.evaluate(light, 1);
   const auto& windows = s.ref_on.windows();
-  std::vector<double> ec, eg;
+  std::vector<double> ec, eg, ev;
   for (std::size_t i = 0; i < few.size(); ++i) {
     if (!(e[i].sky.y > 0)) continue;
     ec.push_back(std::abs(c[i].sky.y / e[i].sky.y - 1));
-    double approx = 0;
+    // The GPU's term at the sensor itself (no interpolation across a triangle): without blocking, and
+    // with the windows' visibility (apply_window_visibility's factor, 1 mm off the floor as there).
+    double approx = 0, blocked = 0;
     for (std::size_t w = 0; w < windows.size(); ++w) {
       if (!(glm::dot(few[i].position - windows[w].center, windows[w].n) < 0)) continue;
       std::vector<glm::dvec3> outline;
       for (glm::dvec2 q : windows[w].outline) outline.push_back(windows[w].to_world(q));
-      approx += light.window_sky[w].y * projected_solid_angle(few[i].position, few[i].normal, outline);
+      const double f = projected_solid_angle(few[i].position, few[i].normal, outline);
+      approx += light.window_sky[w].y * f;
+      if (f > 0)
+        blocked += light.window_sky[w].y * f *
+                   window_visibility(s.ref_on, few[i].position + 1e-3 * few[i].normal, few[i].normal, w, f);
     }
     eg.push_back(std::abs(approx / e[i].sky.y - 1));
+    ev.push_back(std::abs(blocked / e[i].sky.y - 1));
   }
-  const Stats sc = stats(ec), sg = stats(eg);
+  const Stats sc = stats(ec), sg = stats(eg), sv = stats(ev);
   std::printf("| St. Vitus floor, 21 June 13:00, %zu sensors (every 16th at 0.5 m) | sky, clustered with visibility vs "
               "every pane exact with visibility | median %.2f %% | p95 %.2f %% | max %.2f %% |\n",
               sc.n, 100 * sc.median, 100 * sc.p95, 100 * sc.max);
   std::printf("| the same sensors | sky, one source per window without blocking (the GPU) vs every pane exact with "
               "visibility | median %.1f %% | p95 %.1f %% | max %.1f %% |\n",
               100 * sg.median, 100 * sg.p95, 100 * sg.max);
+  std::printf("| the same sensors | sky, one source per window with its visibility (the GPU with sky_visibility, "
+              "window_visibility) vs every pane exact with visibility | median %.1f %% | p95 %.1f %% | max %.1f %% |\n",
+              100 * sv.median, 100 * sv.p95, 100 * sv.max);
   return si.n > 0 && sc.n > 0 ? 0 : 1;
 }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "core/frame.h"
@@ -122,6 +123,61 @@ TEST_F(InteriorGpu, ColourOfThePoolIsTheBeams) {
   const double n = r + g + b;
   EXPECT_NEAR(b / n, beam.b / bn, 0.05);  // sky light through the same glass is as blue
   EXPECT_GT(b, 2 * r);
+}
+
+// The sky light on the stone is blocked as in the reference (fidelity sky_visibility,
+// core/window_visibility.h): in twilight (only the sky lights the room), the floor north of the pier
+// gets less of the window's sky than without the knob, in the ratio the reference gives, and the
+// floor far to the side, which sees the whole window past the pier, gets exactly the same.
+TEST_F(InteriorGpu, PierBlocksTheSkyLight) {
+  Scene on = load_scene(kScenes / "box_pier.toml"), off = on;
+  ASSERT_TRUE(on.fidelity.sky_visibility);
+  off.fidelity.sky_visibility = false;
+  const FramePipeline pipeline(on);
+  constexpr int kSize = 200;
+  Renderer with(on, pipeline.features(), kSize, kSize, {}, /*aovs=*/true);
+  Renderer without(off, pipeline.features(), kSize, kSize, {}, /*aovs=*/true);
+  const Camera down{{0, 0, 4.8}, {0, 0, 0}, 90};
+  with.set_camera(down);
+  without.set_camera(down);
+  const Frame frame = pipeline.at(sun_at(180, -3));
+  const RenderedFrame a = with.render(frame.lighting), b = without.render(frame.lighting);
+  const InteriorReference ref(on);
+  const InteriorLighting& light = *frame.lighting.interior;
+  const CameraModel& camera = with.camera();
+  double gpu_on = 0, gpu_off = 0, cpu_on = 0, cpu_off = 0;
+  std::size_t behind = 0, side = 0, side_same = 0;
+  for (int j = 0; j < kSize; ++j)
+    for (int i = 0; i < kSize; ++i) {
+      const std::size_t k = a.index(i, j);
+      if (a.surface[k] != kFloorSurface || b.surface[k] != kFloorSurface) continue;
+      const glm::dvec3 d = camera.ray(i, j);
+      const glm::dvec3 p = camera.position + d * (-camera.position.z / d.z) + glm::dvec3(0, 0, 1e-3);
+      const double sa = a.sky[3 * k + 1], sb = b.sky[3 * k + 1];  // green: most of the luminance
+      if (std::abs(p.x) < 0.2 && p.y > 1.5 && p.y < 4) {
+        ++behind;
+        gpu_on += sa, gpu_off += sb;
+        cpu_on += ref.sky(p, {0, 0, 1}, light).y, cpu_off += ref.sky_unblocked(p, {0, 0, 1}, light).y;
+      }
+      if (std::abs(p.x) > 3.5 && p.y > -3 && p.y < 1) {
+        ++side;
+        side_same += sa == sb;
+      }
+    }
+  ASSERT_GT(behind, 50u);
+  ASSERT_GT(side, 50u);
+  ASSERT_GT(gpu_off, 0);
+  ASSERT_GT(cpu_off, 0);
+  const double gpu_ratio = gpu_on / gpu_off, cpu_ratio = cpu_on / cpu_off;
+  std::printf("behind the pier, sky with / without blocking: GPU %.3f, reference %.3f (%zu pixels)\n", gpu_ratio,
+              cpu_ratio, behind);
+  EXPECT_LT(cpu_ratio, 0.8);
+  // The renderer's factors are per vertex (edges <= 2 m) and interpolated across the pier's ~1 m wide
+  // shadow, and sampled on a grid over the window: within 0.1 of the reference's ratio (measured:
+  // 0.503 against 0.530).
+  EXPECT_LT(gpu_ratio, 0.8);
+  EXPECT_NEAR(gpu_ratio, cpu_ratio, 0.1);
+  EXPECT_EQ(side_same, side);
 }
 
 TEST_F(InteriorGpu, NoInteriorComputesNone) {
