@@ -244,15 +244,8 @@ bool InteriorReference::sees_glass(glm::dvec3 p, glm::dvec3 q) const {
   return !interior_->occluded(p, d / t, 1e-4, t - 1e-3);
 }
 
-double InteriorReference::pane_visibility(glm::dvec3 p, glm::dvec3 n, std::size_t pane, double omega) const {
-  const Pane& pn = scene_.panes[pane];
-  const InteriorWindow& win = windows_[static_cast<std::size_t>(pn.window)];
-  const int m = sky_visibility_grid(omega);
-  glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-  for (glm::dvec2 q : pn.polygon) {
-    lo = glm::min(lo, q);
-    hi = glm::max(hi, q);
-  }
+double InteriorReference::visible_share(glm::dvec3 p, glm::dvec3 n, const InteriorWindow& win, const Polygon& polygon,
+                                        glm::dvec2 lo, glm::dvec2 hi, int nx, int ny) const {
   double all = 0, seen = 0;
   const auto sample = [&](glm::dvec2 uv) {
     const glm::dvec3 q = win.to_world(uv), d = q - p;
@@ -264,42 +257,36 @@ double InteriorReference::pane_visibility(glm::dvec3 p, glm::dvec3 n, std::size_
     all += w;
     if (sees_glass(p, q)) seen += w;
   };
-  bool any = false;
-  if (m == 1 && contains(pn.polygon, centroid(pn.polygon))) {
-    // One ray: toward the area centroid (a lancet's arched pane: not its bounds' centre).
-    sample(centroid(pn.polygon));
-    return all > 0 && seen < all ? seen / all : 1.0;
+  const glm::dvec2 c = centroid(polygon);
+  if (nx == 1 && ny == 1 && contains(polygon, c)) {
+    sample(c);  // one ray: toward the area centroid (a lancet's arched pane: not its bounds' centre)
+  } else {
+    bool any = false;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const glm::dvec2 uv{lo.x + (hi.x - lo.x) * (i + 0.5) / nx, lo.y + (hi.y - lo.y) * (j + 0.5) / ny};
+        if (!contains(polygon, uv)) continue;
+        any = true;
+        sample(uv);
+      }
+    if (!any) sample(c);
   }
-  for (int j = 0; j < m; ++j)
-    for (int i = 0; i < m; ++i) {
-      const glm::dvec2 uv{lo.x + (hi.x - lo.x) * (i + 0.5) / m, lo.y + (hi.y - lo.y) * (j + 0.5) / m};
-      if (!contains(pn.polygon, uv)) continue;
-      any = true;
-      sample(uv);
-    }
-  if (!any) sample(centroid(pn.polygon));
-  // Every point seen: exactly 1 (seen == all), so an unblocked pane keeps Lambert's exact value.
+  // Every point seen: exactly 1 (seen == all), so an unblocked source keeps Lambert's exact value.
   return all > 0 && seen < all ? seen / all : 1.0;
 }
 
-Xyz InteriorReference::sky_unblocked(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& light) const {
-  Xyz e;
-  std::vector<glm::dvec3> world;
-  for (std::size_t k = 0; k < scene_.panes.size(); ++k) {
-    const Pane& pane = scene_.panes[k];
-    const InteriorWindow& win = windows_[static_cast<std::size_t>(pane.window)];
-    if (!(glm::dot(p - win.center, win.n) < 0)) continue;
-    const Xyz& l = light.pane_sky[k];
-    if (l.x == 0 && l.y == 0 && l.z == 0) continue;
-    world.clear();
-    for (glm::dvec2 q : pane.polygon) world.push_back(win.to_world(q));
-    e = sum(e, scaled(projected_solid_angle(p, n, world), l));
+double InteriorReference::pane_visibility(glm::dvec3 p, glm::dvec3 n, std::size_t pane, double omega) const {
+  const Pane& pn = scene_.panes[pane];
+  glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+  for (glm::dvec2 q : pn.polygon) {
+    lo = glm::min(lo, q);
+    hi = glm::max(hi, q);
   }
-  return e;
+  const int m = sky_visibility_grid(omega);
+  return visible_share(p, n, windows_[static_cast<std::size_t>(pn.window)], pn.polygon, lo, hi, m, m);
 }
 
-Xyz InteriorReference::sky(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& light) const {
-  if (!scene_.fidelity.sky_visibility) return sky_unblocked(p, n, light);
+Xyz InteriorReference::sky_sum(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& light, bool blocked) const {
   Xyz e;
   std::vector<glm::dvec3> world;
   for (std::size_t k = 0; k < scene_.panes.size(); ++k) {
@@ -312,9 +299,17 @@ Xyz InteriorReference::sky(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& l
     for (glm::dvec2 q : pane.polygon) world.push_back(win.to_world(q));
     const double omega = projected_solid_angle(p, n, world);
     if (!(omega > 0)) continue;
-    e = sum(e, scaled(omega * pane_visibility(p, n, k, omega), l));
+    e = sum(e, scaled(blocked ? omega * pane_visibility(p, n, k, omega) : omega, l));
   }
   return e;
+}
+
+Xyz InteriorReference::sky_unblocked(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& light) const {
+  return sky_sum(p, n, light, false);
+}
+
+Xyz InteriorReference::sky(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& light) const {
+  return sky_sum(p, n, light, scene_.fidelity.sky_visibility);
 }
 
 std::optional<RayScene::Hit> InteriorReference::intersect(glm::dvec3 origin, glm::dvec3 direction) const {

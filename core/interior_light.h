@@ -96,6 +96,13 @@ public:
   /// Whether nothing of the interior lies on the segment from p to q, a point of a window's glass,
   /// up to 1 mm before it (the direct term's rule: tracery starts 5 mm inside the glass).
   bool sees_glass(glm::dvec3 p, glm::dvec3 q) const;
+  /// The kernel-weighted (w = max(0, cos θ_p) max(0, cos θ_s) / r²) share of points of window `win`'s
+  /// plane that p sees (sees_glass): the centres inside `polygon` ((u, v) metres) of an nx × ny grid
+  /// on [lo, hi], the polygon's area centroid alone for a 1 × 1 grid whose polygon holds it, or when
+  /// no centre is inside. Exactly 1 when every point is seen (or every w is 0). pane_visibility()'s
+  /// and the renderer's (core/window_visibility.h) quadrature.
+  double visible_share(glm::dvec3 p, glm::dvec3 n, const InteriorWindow& win, const Polygon& polygon, glm::dvec2 lo,
+                       glm::dvec2 hi, int nx, int ny) const;
   /// The first interior surface along a ray: its triangle and distance.
   std::optional<RayScene::Hit> intersect(glm::dvec3 origin, glm::dvec3 direction) const;
 
@@ -114,6 +121,8 @@ private:
     std::vector<int> panes;
   };
   std::vector<PaneBins> bins_;
+  /// Σ over panes facing p of Ω⊥ · L, times pane_visibility() when `blocked`.
+  Xyz sky_sum(glm::dvec3 p, glm::dvec3 n, const InteriorLighting& light, bool blocked) const;
   /// sunlit_pane() given the exit pane and its distance t: `pane`, or −1 when blocked.
   int unblocked(glm::dvec3 p, glm::dvec3 d, int pane, double t) const;
   /// Σ over dirs of direct_along() for the panes whose lobe is `lobe`.

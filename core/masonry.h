@@ -23,6 +23,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/pane_lighting.h"
+
 namespace vitrail::masonry {
 
 inline constexpr double kJointM = 0.010;               ///< mortar joint width
@@ -58,15 +60,9 @@ inline double stone_scale(const Pattern& p) {
   return 1.0 / (s + kMortarRatio * (1.0 - s));
 }
 
-/// The hash of the shader (a 32-bit integer mix, "lowbias32" by C. Wellons).
-inline std::uint32_t hash(std::uint32_t x) {
-  x ^= x >> 16;
-  x *= 0x7feb352du;
-  x ^= x >> 15;
-  x *= 0x846ca68bu;
-  x ^= x >> 16;
-  return x;
-}
+/// The hash of the shader (a 32-bit integer mix, "lowbias32" by C. Wellons): the glass detail's
+/// noise_hash (core/pane_lighting.h), which interior.frag's masonry_hash mirrors.
+inline std::uint32_t hash(std::uint32_t x) { return noise_hash(x); }
 
 /// A hash in [0, 1): 2^16 equally likely levels k / 65536 + 1/131072 (mean exactly 1/2).
 inline double unit(std::uint32_t h) { return (static_cast<double>(h >> 16) + 0.5) / 65536.0; }

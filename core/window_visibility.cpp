@@ -21,27 +21,7 @@ double window_visibility(const InteriorReference& reference, glm::dvec3 p, glm::
   // nx · ny ≈ want with cells about square on the outline's bounds.
   const int nx = std::clamp(static_cast<int>(std::lround(std::sqrt(want * size.x / size.y))), 1, static_cast<int>(want));
   const int ny = std::max(1, static_cast<int>(std::ceil(want / nx)));
-  double all = 0, seen = 0;
-  const auto sample = [&](glm::dvec2 uv) {
-    const glm::dvec3 q = win.to_world(uv), d = q - p;
-    const double r2 = glm::dot(d, d);
-    if (!(r2 > 0)) return;
-    const double r = std::sqrt(r2);
-    const double w = std::max(0.0, glm::dot(n, d) / r) * std::max(0.0, glm::dot(win.n, d) / r) / r2;
-    if (!(w > 0)) return;
-    all += w;
-    if (reference.sees_glass(p, q)) seen += w;
-  };
-  bool any = false;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const glm::dvec2 uv{win.lo.x + size.x * (i + 0.5) / nx, win.lo.y + size.y * (j + 0.5) / ny};
-      if (!contains(win.outline, uv)) continue;
-      any = true;
-      sample(uv);
-    }
-  if (!any) sample(centroid(win.outline));
-  return all > 0 && seen < all ? seen / all : 1.0;
+  return reference.visible_share(p, n, win, win.outline, win.lo, win.hi, nx, ny);
 }
 
 void apply_window_visibility(const InteriorReference& reference, InteriorGeometry& geometry) {
