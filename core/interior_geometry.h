@@ -9,8 +9,10 @@
 // over the outline's part above p's tangent plane, θ_k the angle edge k subtends at p and γ_k the unit
 // normal of the plane through p and that edge. Ω⊥ depends on geometry only, so it is computed once per
 // scene for every vertex and window (interior_sky_factors) and a frame costs one dot product per
-// window and vertex. What this leaves out (blocking by piers and tracery, the per-pane radiance
-// differences inside a window, the interpolation across a triangle) is measured in docs/accuracy.md.
+// window and vertex. Blocking by piers and tracery is core/window_visibility.h (fidelity
+// sky_visibility: each factor times the window's visible fraction from the vertex). What this leaves
+// out (the per-pane radiance differences inside a window, the interpolation across a triangle) is
+// measured in docs/accuracy.md.
 #include <array>
 #include <cstdint>
 #include <span>
