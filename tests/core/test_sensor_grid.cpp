@@ -10,6 +10,7 @@
 #include "core/interior_light.h"
 #include "core/polygon.h"
 #include "core/scene.h"
+#include "tests/support/cut_pane.h"
 
 namespace vitrail {
 namespace {
@@ -17,22 +18,7 @@ namespace {
 const std::filesystem::path kScenes = std::filesystem::path(VITRAIL_TESTS_DIR) / "scenes";
 
 // The box room with its pane cut at uneven u and v: 5 columns × 4 rows, areas 0.05 .. 0.49 m².
-Scene cut_box() {
-  Scene scene = load_scene(kScenes / "box_room.toml");
-  const Pane base = scene.panes.at(0);
-  scene.panes.clear();
-  scene.windows.at(0).panes.clear();
-  const double us[] = {-1, -0.9, -0.7, -0.3, 0.4, 1}, vs[] = {-1, -0.5, 0, 0.3, 1};
-  for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 5; ++i) {
-      Pane p = base;
-      p.id = "south/" + std::to_string(j * 5 + i);
-      p.polygon = {{us[i], vs[j]}, {us[i + 1], vs[j]}, {us[i + 1], vs[j + 1]}, {us[i], vs[j + 1]}};
-      scene.windows[0].panes.push_back(static_cast<int>(scene.panes.size()));
-      scene.panes.push_back(p);
-    }
-  return scene;
-}
+Scene cut_box() { return test::with_cut_pane(kScenes / "box_room.toml"); }
 
 // Sky only (the sun down): per pane Y = 1 / A (every pane the same flux: the small panes bright),
 // X = A and Z = 1, so an unweighted cluster mean would overstate Y several times over.

@@ -19,6 +19,7 @@
 #include "core/interior_light.h"
 #include "core/polygon.h"
 #include "core/scene.h"
+#include "tests/support/cut_pane.h"
 #include "tests/support/fixed_sun.h"
 
 namespace vitrail {
@@ -128,22 +129,7 @@ TEST(SkyVisibility, KnobOffIsLambertUnblocked) {
 }
 
 // The pier room with its pane cut into 5 × 4 panes of unequal areas (as test_sensor_grid.cpp).
-Scene cut_pier_room() {
-  Scene scene = load_scene(kScenes / "box_pier.toml");
-  const Pane base = scene.panes.at(0);
-  scene.panes.clear();
-  scene.windows.at(0).panes.clear();
-  const double us[] = {-1, -0.9, -0.7, -0.3, 0.4, 1}, vs[] = {-1, -0.5, 0, 0.3, 1};
-  for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 5; ++i) {
-      Pane p = base;
-      p.id = "south/" + std::to_string(j * 5 + i);
-      p.polygon = {{us[i], vs[j]}, {us[i + 1], vs[j]}, {us[i + 1], vs[j + 1]}, {us[i], vs[j + 1]}};
-      scene.windows[0].panes.push_back(static_cast<int>(scene.panes.size()));
-      scene.panes.push_back(p);
-    }
-  return scene;
-}
+Scene cut_pier_room() { return test::with_cut_pane(kScenes / "box_pier.toml"); }
 
 TEST(SkyVisibility, SensorGridMatchesTheReference) {
   const Scene scene = cut_pier_room();
