@@ -17,6 +17,9 @@ void add_gui_command(CLI::App& app) {
   cmd->add_option("--exposure", o->exposure,
                   "auto-fixed (or auto: one EV100 for the day, metered from the glass in view), adapt[:SECONDS] (eye "
                   "adaptation, default 600 s of simulated time) or an EV100")->capture_default_str();
+  cmd->add_option("--adaptation", o->adaptation,
+                  "Colour: room (the eye adapted to the light of the room, CIECAM02) or none (as measured)")
+      ->capture_default_str();
   cmd->add_flag("--false-color", o->false_color, "Start with the viewport in false colour (log cd/m2 bands, a legend)");
   cmd->add_option("--view", o->view, "Start from a named view: default, plan or one of the scene's [[view]]s");
   cmd->add_option("--haze", o->haze, "Light shafts, S[,G[,A]] as render's --haze (0 = off)")->capture_default_str();

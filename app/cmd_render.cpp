@@ -9,6 +9,7 @@
 #include "app/commands.h"
 #include "app/image_io.h"
 #include "app/sky_option.h"
+#include "core/chromatic_adaptation.h"
 #include "core/civil_time.h"
 #include "core/error.h"
 #include "core/exposure.h"
@@ -39,7 +40,7 @@ struct RenderOptions {
   bool label = false;
   bool cpu = false;
   bool half = false;
-  std::string view, haze = "0";
+  std::string view, haze = "0", adaptation = "room";
   bool no_interior = false;
   SkyOptions sky;
 };
@@ -51,6 +52,7 @@ void run(const RenderOptions& o) {
   if ((o.false_color || o.false_color_range) && ext != ".png")
     throw InputError("--false-color: --out '" + o.out + "' must be a .png (an EXR stays linear; its luminance.Y is the data)");
   const ExposureSetting exposure = parse_exposure(o.exposure);
+  const AdaptationMode adaptation = parse_adaptation(o.adaptation);
   // Parsed before any work, so a bad range is the only output (a plain value: GCC 12 sees a
   // std::optional<FalseColorScale> here as maybe-uninitialized).
   const FalseColorScale false_color_range =
@@ -88,6 +90,9 @@ void run(const RenderOptions& o) {
     renderer_name = context.renderer_string();
   }
   FrameImage image = frame_image(rendered);
+  // The eye adapts to the room it stands in: only a frame that shows the interior (the GPU's; the CPU
+  // reference draws the windows alone) is adapted.
+  if (!o.cpu) image.adaptation = frame_adaptation(frame.lighting.interior, adaptation);
   const SolarPosition& sun = frame.sun;
   image.metadata = {{"vitrail:version", kVersion},
                     {"vitrail:scene", scene.file.string()},
@@ -145,6 +150,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--exposure", o->exposure,
                   "PNG exposure: EV100, or auto (metered from this frame's glass in view; auto-fixed and adapt mean the same "
                   "for one frame)")->capture_default_str();
+  cmd->add_option("--adaptation", o->adaptation,
+                  "PNG colour: room (the eye adapted to the light of the room, CIECAM02) or none (as measured)")
+      ->capture_default_str();
   cmd->add_flag("--label", o->label, "Burn the date, local time, zone and sun position into the PNG");
   cmd->add_flag("--cpu", o->cpu, "Use the double-precision CPU reference renderer instead of the GPU");
   cmd->add_flag("--half", o->half, "EXR in half floats (default float)");

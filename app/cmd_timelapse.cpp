@@ -24,6 +24,7 @@ struct TimelapseArgs {
   std::string frames = "exr,png,mp4";
   int width = 1280, height = 720;
   std::string exposure = "auto-fixed";
+  std::string adaptation = "room";
   bool false_color = false;
   std::optional<std::string> false_color_range;
   std::optional<double> fps;
@@ -63,6 +64,7 @@ TimelapseSettings settings_of(const TimelapseArgs& a) {
   s.frames = parse_frame_set(a.frames);
   if (a.shard) s.shard = parse_shard(*a.shard);
   s.exposure = parse_exposure(a.exposure);
+  s.adaptation = parse_adaptation(a.adaptation);
   check_image_size(a.width, a.height);
   s.width = a.width, s.height = a.height;
   if (a.jobs < 0 || a.jobs > 256) throw InputError("--jobs must be 0..256 (0: one per hardware thread)");
@@ -110,6 +112,9 @@ void add_timelapse_command(CLI::App& app) {
   cmd->add_option("--exposure", o->exposure,
                   "auto-fixed (one EV100 for the run, metered from the glass in view over its frames), adapt[:SECONDS] "
                   "(eye adaptation, default 600 s of simulated time) or an EV100")->capture_default_str();
+  cmd->add_option("--adaptation", o->adaptation,
+                  "PNG and MP4 colour: room (each frame as the eye adapted to the light of the room sees it, CIECAM02) "
+                  "or none (as measured)")->capture_default_str();
   cmd->add_flag("--false-color", o->false_color,
                 "PNG and MP4 frames in false colour: bands of log luminance with a cd/m2 legend");
   cmd->add_option("--false-color-range", o->false_color_range,

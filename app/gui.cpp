@@ -43,6 +43,7 @@ Startup prepare(const GuiOptions& o) {
   }
   s.optics = parse_optics_model(o.optics);
   s.exposure = parse_exposure(o.exposure);
+  s.adaptation = parse_adaptation(o.adaptation);
   const Zone zone = Zone::parse(s.site.zone);
   s.start = o.time ? parse_iso8601(*o.time, zone) : date::floor<Microseconds>(std::chrono::system_clock::now());
   return s;
@@ -56,6 +57,7 @@ GuiApp::GuiApp(const GuiOptions& o, Startup s)
       fidelity_(std::move(s.fidelity)),
       optics_(s.optics),
       exposure_(s.exposure),
+      adaptation_(s.adaptation),
       false_color_(o.false_color),
       haze_(s.haze),
       camera_(s.camera),
@@ -250,6 +252,7 @@ TimelapseSettings GuiApp::export_options(const std::string& dir) const {
   t.frames.set(FrameSet::png, export_png_);
   t.frames.set(FrameSet::mp4, export_mp4_);
   t.exposure = exposure_;
+  t.adaptation = adaptation_;
   t.optics = optics_;
   t.sky = sky_;  // the sky panel's choice (an EPW sky holds its file)
   t.site = scene_.site;
@@ -274,7 +277,8 @@ void GuiApp::render_frame() {
   if (false_color_)
     display_->draw_false_color(renderer_->framebuffer(), viewport_, false_color_scale_for_ev100(ev100()));
   else
-    display_->draw(renderer_->framebuffer(), viewport_, ev100());
+    display_->draw(renderer_->framebuffer(), viewport_, ev100(),
+                   renderer_->interior() ? frame_adaptation(frame_->lighting.interior, adaptation_) : Adaptation{});
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }

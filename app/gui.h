@@ -14,6 +14,7 @@ struct GuiOptions {
   std::string optics = "full";
   std::string exposure = "auto";        ///< auto-fixed (or auto: the day's glass in view) | adapt[:SECONDS] | EV100
   bool false_color = false;             ///< start with the viewport in false colour (core/false_color.h)
+  std::string adaptation = "room";      ///< room | none: the eye's chromatic adaptation (core/chromatic_adaptation.h)
   std::string view;                     ///< a named view to start from (core/scene.h view_camera); empty: the scene's camera
   std::string haze = "0";               ///< light shafts, as render's --haze (core/haze.h); 0 = off
   int width = 1280, height = 720;       ///< window size, screen coordinates

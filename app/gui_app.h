@@ -52,6 +52,7 @@ struct Startup {
   std::string site_label, fidelity;
   OpticsModel optics = OpticsModel::full;
   ExposureSetting exposure;
+  AdaptationMode adaptation = AdaptationMode::room;
   Instant start;
   std::vector<ScriptLine> script;
   Camera camera;  // --view's (the scene's own without it)
@@ -117,6 +118,7 @@ private:
   SkyChoice sky_;                    // the sky panel's --sky / --weather (core/sky_light.h)
   std::string sky_text_ = "clear", weather_path_, sky_error_;
   ExposureSetting exposure_;
+  AdaptationMode adaptation_ = AdaptationMode::room;
   bool false_color_ = false;             // the viewport in false colour, with a legend (core/false_color.h)
   Haze haze_;                            // the light shafts (the haze slider, `haze`); off: no shaft pass
   // `plan on` (the plan/false-colour toggle): the camera and false-colour setting it replaced, restored by `plan off`.

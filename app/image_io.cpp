@@ -460,11 +460,13 @@ bool write_png(const std::filesystem::path& path, const FrameImage& image, doubl
   if (!std::isfinite(ev100)) throw InputError("exposure EV100 " + std::to_string(ev100) + " is not finite");
   const double l_max = saturation_luminance(ev100);
   std::vector<unsigned char> pixels(3 * n);
+  const bool adapted = !image.adaptation.identity();  // the identity would turn an infinite channel into NaN
   if (false_color) require_size("luminance", image.luminance.size(), n);
   for (std::size_t i = 0; i < n; ++i) {
     const float* c = image.rgb.data() + 3 * i;
+    const Rgb linear{c[0], c[1], c[2]};
     const auto px = false_color ? false_color_rgb8(image.luminance[i], *false_color)
-                                : display_rgb8({c[0], c[1], c[2]}, l_max);
+                                : display_rgb8(adapted ? image.adaptation.apply(linear) : linear, l_max);
     std::copy(px.begin(), px.end(), pixels.begin() + static_cast<std::ptrdiff_t>(3 * i));
   }
   const bool black = std::all_of(pixels.begin(), pixels.end(), [](unsigned char v) { return v == 0; });

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/chromatic_adaptation.h"
+
 namespace vitrail {
 struct RenderedFrame;
 struct FalseColorScale;
@@ -37,6 +39,9 @@ struct FrameImage {
   std::vector<float> direct, sky, bounce;
   /// Written as EXR string attributes under these names ("vitrail:utc" …, docs/gpu.md).
   std::map<std::string, std::string> metadata;
+  /// The eye's chromatic adaptation that write_png applies before the tone curve
+  /// (core/chromatic_adaptation.h); the identity unless the caller sets it. Not part of the EXR.
+  Adaptation adaptation;
 };
 
 /// A renderer's frame (core/render_cpu.h: radiance in W m⁻² sr⁻¹, 683 × Y = cd/m²) as an image on
@@ -67,8 +72,8 @@ FrameImage read_exr(const std::filesystem::path& path);
 /// What `--exposure auto` meters for one frame.
 std::optional<double> image_key(const FrameImage& image);
 
-/// 8-bit RGB PNG of the rgb channels through core/tone_map.h's display transform (display_rgb8) at
-/// `ev100` (saturation luminance 1.2 · 2^EV100 cd/m², core/exposure.h), with `label` (may be
+/// 8-bit RGB PNG of the rgb channels through the image's chromatic adaptation (if not the identity)
+/// and core/tone_map.h's display transform (display_rgb8) at `ev100` (saturation luminance 1.2 · 2^EV100 cd/m², core/exposure.h), with `label` (may be
 /// empty; '\n' breaks lines; "°" prints as "deg", other non-ASCII as '?') burnt in bottom left as
 /// white text on a dark box, scaled with the image height. Throws InputError when the file cannot be
 /// written or ev100 is not finite, std::invalid_argument when rgb does not match the size.

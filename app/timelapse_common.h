@@ -112,6 +112,7 @@ struct FramesJob {
   unsigned jobs;                          ///< writer threads; 0 = hardware threads
   const std::vector<double>& ev100;       ///< per instant of the whole run
   const std::optional<FalseColorScale>& false_color;
+  AdaptationMode adaptation;              ///< the PNGs' chromatic adaptation (core/chromatic_adaptation.h)
   const std::function<void(const char*, std::size_t, std::size_t)>& report;  ///< may throw (cancel)
 };
 struct FramesDone {

@@ -2,6 +2,7 @@
 add_library(vitrail_core STATIC
   annual.cpp
   bounce_reference.cpp
+  chromatic_adaptation.cpp
   data_path.cpp
   daylight.cpp
   deltat.cpp

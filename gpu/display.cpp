@@ -30,15 +30,15 @@ Program display_program() {
 
 Display::Display() : program_(display_program()) {}
 
-void Display::draw(const Framebuffer& frame, const PixelRect& target, double ev100) const {
-  draw_rect(frame, target, ev100, nullptr);
+void Display::draw(const Framebuffer& frame, const PixelRect& target, double ev100, const Adaptation& adaptation) const {
+  draw_rect(frame, target, ev100, adaptation, nullptr);
 }
 
 void Display::draw_false_color(const Framebuffer& frame, const PixelRect& target, const FalseColorScale& scale) const {
-  draw_rect(frame, target, 0.0, &scale);
+  draw_rect(frame, target, 0.0, Adaptation{}, &scale);
 }
 
-void Display::draw_rect(const Framebuffer& frame, const PixelRect& target, double ev100,
+void Display::draw_rect(const Framebuffer& frame, const PixelRect& target, double ev100, const Adaptation& adaptation,
                         const FalseColorScale* scale) const {
   const int w = std::min(target.width, frame.width()), h = std::min(target.height, frame.height());
   if (w <= 0 || h <= 0) return;
@@ -50,6 +50,14 @@ void Display::draw_rect(const Framebuffer& frame, const PixelRect& target, doubl
   program_.use();
   glUniform2i(display_uniform::kOrigin, target.x, target.y);
   glUniform1f(display_uniform::kScale, static_cast<float>(kMaxLuminousEfficacy / saturation_luminance(ev100)));
+  const bool adapted = !adaptation.identity();
+  glUniform1i(display_uniform::kAdapted, adapted ? 1 : 0);
+  if (adapted) {
+    float m[9];  // column-major: m[3 c + r] = row r, column c
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) m[3 * c + r] = static_cast<float>(adaptation.m[r][c]);
+    glUniformMatrix3fv(display_uniform::kAdapt, 1, GL_FALSE, m);
+  }
   glUniform1i(display_uniform::kFcBands, scale ? scale->bands() : 0);
   if (scale) {
     VITRAIL_CHECK(scale->bands() <= kMaxFalseColorBands);

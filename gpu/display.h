@@ -2,6 +2,7 @@
 // The display pass: a rendered frame (gpu/gl.h Framebuffer, RGBA32F radiance) drawn into a rectangle of
 // the window through core/tone_map.h's display transform at an EV100 (core/exposure.h), exactly as
 // `vitrail render` writes its PNGs, one texel per window pixel. What the GUI's viewport shows (docs/gui.md).
+#include "core/chromatic_adaptation.h"
 #include "core/false_color.h"
 #include "gpu/gl.h"
 
@@ -17,13 +18,15 @@ public:
   /// Needs a current GL 4.5 context.
   Display();
   /// Draws `frame` 1:1 into `target` of the framebuffer bound now (frame.width × frame.height pixels;
-  /// the rectangle is clipped to the frame), exposed at ev100. Leaves depth test, culling and blending off.
-  void draw(const Framebuffer& frame, const PixelRect& target, double ev100) const;
+  /// the rectangle is clipped to the frame), exposed at ev100, adapted by `adaptation` first as write_png
+  /// does (core/chromatic_adaptation.h). Leaves depth test, culling and blending off.
+  void draw(const Framebuffer& frame, const PixelRect& target, double ev100, const Adaptation& adaptation = {}) const;
   /// The same rectangle in false colour on `scale` (core/false_color.h; the legend is the caller's).
   void draw_false_color(const Framebuffer& frame, const PixelRect& target, const FalseColorScale& scale) const;
 
 private:
-  void draw_rect(const Framebuffer& frame, const PixelRect& target, double ev100, const FalseColorScale* scale) const;
+  void draw_rect(const Framebuffer& frame, const PixelRect& target, double ev100, const Adaptation& adaptation,
+                 const FalseColorScale* scale) const;
   Program program_;
   VertexArray empty_;  // core profile: a draw needs a vertex array, even without attributes
 };

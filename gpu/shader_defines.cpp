@@ -63,6 +63,8 @@ std::string shader_constants() {
   location("VITRAIL_LOC_DISPLAY_FC_PER_DECADE", display_uniform::kFcPerDecade);
   location("VITRAIL_LOC_DISPLAY_FC_EFFICACY", display_uniform::kFcEfficacy);
   location("VITRAIL_LOC_DISPLAY_FC_TABLE", display_uniform::kFcTable);
+  location("VITRAIL_LOC_DISPLAY_ADAPTED", display_uniform::kAdapted);
+  location("VITRAIL_LOC_DISPLAY_ADAPT", display_uniform::kAdapt);
   location("VITRAIL_LOC_INTERIOR_VIEW_PROJECTION", interior_uniform::kViewProjection);
   location("VITRAIL_LOC_INTERIOR_WINDOW_COUNT", interior_uniform::kWindowCount);
   location("VITRAIL_LOC_INTERIOR_SUN", interior_uniform::kSun);

@@ -32,6 +32,8 @@ inline constexpr int kFcLogMin = 3;      ///< u_fc_log_min (float)
 inline constexpr int kFcPerDecade = 4;   ///< u_fc_per_decade (float)
 inline constexpr int kFcEfficacy = 5;    ///< u_fc_efficacy (float, K_cd)
 inline constexpr int kFcTable = 6;       ///< u_fc_table[VITRAIL_FALSE_COLOR_MAX_BANDS] (vec3)
+inline constexpr int kAdapted = 200;     ///< u_adapted (int, 0: no chromatic adaptation; after the table's locations)
+inline constexpr int kAdapt = 201;       ///< u_adapt (mat3, core/chromatic_adaptation.h, linear sRGB)
 }  // namespace display_uniform
 
 /// Uniform locations of the interior program (interior.vert, interior.frag): VITRAIL_LOC_INTERIOR_<NAME>.

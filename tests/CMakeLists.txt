@@ -21,6 +21,7 @@ add_executable(test_core
   core/test_paint.cpp
   core/test_window_geometry.cpp
   core/test_tone_map.cpp
+  core/test_chromatic_adaptation.cpp
   core/test_false_color.cpp
   core/test_exposure.cpp
   core/test_interior.cpp

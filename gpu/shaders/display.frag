@@ -23,6 +23,10 @@ layout(location = VITRAIL_LOC_DISPLAY_FC_EFFICACY) uniform float u_fc_efficacy; 
 #endif
 layout(location = VITRAIL_LOC_DISPLAY_FC_TABLE) uniform vec3 u_fc_table[VITRAIL_FALSE_COLOR_MAX_BANDS];
 
+// The eye's chromatic adaptation (core/chromatic_adaptation.h), before the tone curve, when u_adapted != 0.
+layout(location = VITRAIL_LOC_DISPLAY_ADAPTED) uniform int u_adapted;
+layout(location = VITRAIL_LOC_DISPLAY_ADAPT) uniform mat3 u_adapt;
+
 layout(location = 0) out vec4 o_color;
 
 float srgb_encode(float v) {
@@ -59,6 +63,6 @@ void main() {
     o_color = vec4(x < 0.0 ? vec3(0.0) : x >= float(u_fc_bands) ? vec3(1.0) : u_fc_table[clamp(int(floor(x)), 0, VITRAIL_FALSE_COLOR_MAX_BANDS - 1)], 1.0);
     return;
   }
-  const vec3 d = tone_map(rgb * u_scale);
+  const vec3 d = tone_map((u_adapted != 0 ? u_adapt * rgb : rgb) * u_scale);
   o_color = vec4(srgb_encode(d.r), srgb_encode(d.g), srgb_encode(d.b), 1.0);
 }

@@ -5,6 +5,7 @@ vitrail_cli_test(cli_gui_bad_script_arity ARGS gui --script ${CLI_DATA}/gui/bad_
   STDERR "bad_arity\\.txt:2: 'scrub' takes FROM_HOURS TO_HOURS FRAMES")
 vitrail_cli_test(cli_gui_missing_script ARGS gui --script ${CLI_DATA}/gui/none.txt RC 2 STDERR "none\\.txt: cannot read the script")
 vitrail_cli_test(cli_gui_bad_exposure ARGS gui --exposure bright RC 2 STDERR "--exposure 'bright'")
+vitrail_cli_test(cli_gui_bad_adaptation ARGS gui --adaptation grey RC 2 STDERR "--adaptation 'grey': expected room or none")
 vitrail_cli_test(cli_gui_bad_screenshot ARGS gui --screenshot shot.jpg RC 2 STDERR "--screenshot 'shot\\.jpg': the file must end in \\.png")
 vitrail_cli_test(cli_gui_bad_size ARGS gui --width 50 RC 2 STDERR "--width/--height must be 200\\.\\.8192")
 vitrail_cli_test(cli_gui_bad_site ARGS gui --site 91,0,UTC RC 2 STDERR "latitude 91\\.0000 is outside -90\\.\\.90")

@@ -10,6 +10,10 @@ vitrail_cli_test(cli_render_auto_exposure ARGS render --time 2026-06-21T13:00:00
   STDOUT "auto\\.png: 64x48, .*, EV100 (8|9|10)\\.[0-9][0-9]")  # the June noon interior, stone and glass metered
 vitrail_cli_test(cli_render_bad_exposure ARGS render --time 2026-06-21T15:00:00 --exposure adapt:0 RC 2
   STDERR "--exposure 'adapt:0': adapt:SECONDS needs a positive number of seconds")
+vitrail_cli_test(cli_render_bad_adaptation ARGS render --time 2026-06-21T15:00:00 --adaptation d65 --out ${RENDER_OUT}/never.png RC 2
+  STDERR "^vitrail: error: --adaptation 'd65': expected room or none\n$")
+vitrail_cli_test(cli_timelapse_bad_adaptation ARGS timelapse --adaptation eye --out ${RENDER_OUT}/never RC 2
+  STDERR "--adaptation 'eye': expected room or none")
 vitrail_cli_test(cli_render_cpu ARGS render --time 2026-06-21T15:00:00 --width 64 --height 48 --cpu --out ${RENDER_OUT}/cpu.exr
   STDOUT "cpu\\.exr: 64x48, cpu \\(double precision reference\\)")
 vitrail_cli_test(cli_render_bad_extension ARGS render --time 2026-06-21T15:00:00 --out ${RENDER_OUT}/frame.tif RC 2

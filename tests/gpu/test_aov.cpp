@@ -13,9 +13,14 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include "app/image_io.h"
+#include "core/chromatic_adaptation.h"
 #include "core/exposure.h"
+#include "core/tone_map.h"
 #include "core/frame.h"
 #include "core/interior_light.h"
 #include "core/render_cpu.h"
@@ -128,6 +133,53 @@ TEST_F(Aov, SumIsTheFrameAndDirectIsThePool) {
   EXPECT_GT(inside, 200u);
   EXPECT_GT(outside, 200u);
   EXPECT_LE(worst_ratio, 0.02);  // the GPU's share of the sun within 0.02 of the reference's (test_interior_gpu)
+}
+
+// The display's chromatic adaptation (core/chromatic_adaptation.h) on a room lit through cobalt blue
+// glass: as measured the stone's PNG pixels are blue; adapted to the room's light they are close to grey
+// (what 1 − D leaves), and write_png writes exactly that. A room seen from the scene's view.
+TEST_F(Aov, AdaptationTurnsTheBlueRoomsStoneNearlyGrey) {
+  const Scene scene = load_scene(kScenes / "box_cobalt.toml");
+  const FramePipeline pipeline(scene);
+  Renderer renderer(scene, pipeline.features(), kSize, kSize);
+  const Frame frame = pipeline.at(sun_at(180, 35));
+  app::FrameImage image = app::frame_image(renderer.render(frame.lighting));
+  const Adaptation room = frame_adaptation(frame.lighting.interior, AdaptationMode::room);
+  ASSERT_FALSE(room.identity());
+  const double ev100 = ev100_from_average_luminance(*app::image_key(image));
+  const double l_max = saturation_luminance(ev100);
+  // The blue-yellow spread of the stone's display pixels, (B − R) / (R + G + B), as measured and adapted.
+  double measured = 0, adapted = 0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < image.surface.size(); ++k) {
+    if (image.surface[k] != kStoneSurface && image.surface[k] != kFloorSurface) continue;
+    const Rgb c{image.rgb[3 * k], image.rgb[3 * k + 1], image.rgb[3 * k + 2]};
+    const auto a = display_rgb8(c, l_max), b = display_rgb8(room.apply(c), l_max);
+    if (a[0] + a[1] + a[2] < 30) continue;  // too dark to have a colour
+    measured += (a[2] - a[0]) / double(a[0] + a[1] + a[2]);
+    adapted += (b[2] - b[0]) / double(b[0] + b[1] + b[2]);
+    ++n;
+  }
+  ASSERT_GT(n, static_cast<std::size_t>(kSize * kSize / 10));
+  measured /= n;
+  adapted /= n;
+  std::printf("[ adapt    ] %zu stone pixels: (B - R) / (R + G + B) %.3f measured, %.3f adapted\n", n, measured, adapted);
+  EXPECT_GT(measured, 0.3);                 // cobalt light: the stone is blue
+  EXPECT_LT(std::abs(adapted), 0.35 * measured);  // the adapted eye sees it nearly grey
+  // write_png writes the adapted pixels when the image carries the adaptation.
+  const fs::path dir = fs::temp_directory_path() / ("vitrail_adapt_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  image.adaptation = room;
+  app::write_png(dir / "room.png", image, ev100, "");
+  image.adaptation = {};
+  app::write_png(dir / "none.png", image, ev100, "");
+  EXPECT_NE(fs::file_size(dir / "room.png"), 0u);
+  const auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_NE(bytes(dir / "room.png"), bytes(dir / "none.png"));
+  fs::remove_all(dir);
 }
 
 TEST_F(Aov, NightHasNoDirectLight) {

@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "core/chromatic_adaptation.h"
 #include "core/exposure.h"
 #include "core/false_color.h"
 #include "core/glass.h"
@@ -112,6 +113,39 @@ TEST_F(DisplayPass, ShowsWhatThePngWriterWritesWithinOneStep) {
   std::printf("[ display  ] %zu colours, %zu lit channels, %zu off by one\n", colours.size(), lit, off_by_one);
   EXPECT_GT(lit, colours.size());        // the image is mostly lit …
   EXPECT_LT(off_by_one, colours.size() / 20);  // … and float and double round alike almost everywhere
+}
+
+// With a chromatic adaptation (core/chromatic_adaptation.h: a purple room's light, as St. Vitus's
+// December noon), the GPU applies the same matrix before the tone curve as write_png does.
+TEST_F(DisplayPass, AdaptedShowsWhatThePngWriterWritesWithinOneStep) {
+  const double ev100 = 9.0;
+  const double l_max = saturation_luminance(ev100);
+  const Adaptation a = adaptation_to_d65({0.33 / 0.28, 1.0, 0.39 / 0.28}, 0.86);
+  ASSERT_FALSE(a.identity());
+  std::vector<Rgb> colours;
+  for (const Rgb& c : test_colours(l_max))
+    if (std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b)) colours.push_back(c);
+  const int w = 128, h = static_cast<int>((colours.size() + w - 1) / w);
+  std::vector<float> texels(4 * static_cast<std::size_t>(w * h), 0.0f);
+  for (std::size_t i = 0; i < colours.size(); ++i) {
+    texels[4 * i] = static_cast<float>(colours[i].r / kMaxLuminousEfficacy);
+    texels[4 * i + 1] = static_cast<float>(colours[i].g / kMaxLuminousEfficacy);
+    texels[4 * i + 2] = static_cast<float>(colours[i].b / kMaxLuminousEfficacy);
+  }
+  const Framebuffer frame(w, h);
+  glTextureSubImage2D(frame.color_texture(), 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, texels.data());
+  const std::vector<std::uint8_t> shown = show(frame, w, h, [&](const Display& d) { d.draw(frame, {0, 0, w, h}, ev100, a); });
+  std::size_t changed = 0;
+  for (std::size_t i = 0; i < colours.size(); ++i) {
+    const float k = static_cast<float>(kMaxLuminousEfficacy);
+    const Rgb photometric{k * texels[4 * i], k * texels[4 * i + 1], k * texels[4 * i + 2]};
+    const auto cpu = display_rgb8(a.apply(photometric), l_max);
+    const auto plain = display_rgb8(photometric, l_max);
+    changed += cpu != plain;
+    for (int c = 0; c < 3; ++c)
+      EXPECT_LE(std::abs(int(shown[4 * i + c]) - int(cpu[c])), 1) << "colour " << i << " channel " << c;
+  }
+  EXPECT_GT(changed, colours.size() / 2);  // the adaptation does change most pixels
 }
 
 // False colour on the GPU shows the band the PNG writer draws (core/false_color.h) for every pixel but

@@ -1,0 +1,70 @@
+#include "core/chromatic_adaptation.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include "core/error.h"
+#include "core/pane_lighting.h"
+
+namespace vitrail {
+
+namespace {
+
+// glm is column-major: m[col][row]. From row-major arrays.
+glm::dmat3 from_rows(const double (&a)[3][3]) {
+  glm::dmat3 m;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) m[c][r] = a[r][c];
+  return m;
+}
+
+// linear sRGB → XYZ (core/spectrum.cpp linear_srgb_to_xyz, IEC 61966-2-1).
+const double kSrgbToXyz[3][3] = {{0.4124, 0.3576, 0.1805}, {0.2126, 0.7152, 0.0722}, {0.0193, 0.1192, 0.9505}};
+
+}  // namespace
+
+bool Adaptation::identity() const {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      if (m[r][c] != (r == c ? 1.0 : 0.0)) return false;
+  return true;
+}
+
+double adaptation_degree(double l_a_cd_m2) {
+  const double l = std::isfinite(l_a_cd_m2) ? std::max(0.0, l_a_cd_m2) : 0.0;
+  return std::clamp(1.0 - (1.0 / 3.6) * std::exp((-l - 42.0) / 92.0), 0.0, 1.0);
+}
+
+Adaptation adaptation_to_d65(const Xyz& white, double degree) {
+  const double d = std::clamp(std::isfinite(degree) ? degree : 0.0, 0.0, 1.0);
+  // The cone space seen from linear sRGB: sRGB → XYZ → CAT02. sRGB's white (1, 1, 1) is D65.
+  const glm::dmat3 to_cone = from_rows(kCat02) * from_rows(kSrgbToXyz);
+  const glm::dvec3 cw = from_rows(kCat02) * glm::dvec3(white.x, white.y, white.z);
+  const glm::dvec3 cd = to_cone * glm::dvec3(1.0);
+  const double yd = kSrgbToXyz[1][0] + kSrgbToXyz[1][1] + kSrgbToXyz[1][2];
+  if (!(white.y > 0) || !std::isfinite(white.y) || !(cw.x > 0 && cw.y > 0 && cw.z > 0) || !std::isfinite(cw.x + cw.y + cw.z))
+    return {};
+  glm::dmat3 gain(1.0);
+  for (int c = 0; c < 3; ++c) gain[c][c] = d * (white.y / yd) * (cd[c] / cw[c]) + (1.0 - d);
+  const glm::dmat3 m = glm::inverse(to_cone) * gain * to_cone;
+  Adaptation a;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) a.m[r][c] = m[c][r];
+  return a;
+}
+
+AdaptationMode parse_adaptation(std::string_view text) {
+  if (text == "room") return AdaptationMode::room;
+  if (text == "none") return AdaptationMode::none;
+  throw InputError("--adaptation '" + std::string(text) + "': expected room or none");
+}
+
+Adaptation frame_adaptation(const std::optional<InteriorLighting>& interior, AdaptationMode mode) {
+  if (mode == AdaptationMode::none || !interior) return {};
+  return adaptation_to_d65(interior->transmitted_flux, adaptation_degree(interior->mean_luminance_cd_m2));
+}
+
+}  // namespace vitrail

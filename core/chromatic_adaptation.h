@@ -1,0 +1,64 @@
+#pragma once
+// The eye's chromatic adaptation to the light of the room (docs/rendering.md "Chromatic adaptation"):
+// the display transform's step 0, a 3 × 3 matrix on linear sRGB applied before the tone curve
+// (core/tone_map.h) in every PNG, MP4 frame and the GUI's viewport. EXR frames stay physical.
+//
+// Light that has come through mostly blue, purple and red glass is itself purple, and so is the
+// stone it falls on: measured, the room is mauve. A visitor does not see it so: within about a minute
+// in a room the visual system has adapted to its light (90 % of the adaptation after ~60 s: Fairchild &
+// Reniff 1995, "Time course of chromatic adaptation for color-appearance judgments", JOSA A 12(5)), and
+// the stone looks nearly grey against windows that keep their colours. vitrail models this with the
+// von Kries step of CIECAM02 (CIE 159:2004; Moroney et al. 2002, "The CIECAM02 color appearance
+// model"): in the CAT02 cone space, each channel is scaled by
+//     g_c = D · (Y_w / Y_d) · (c_d / c_w) + (1 − D),
+// w the adapting white (the colour of the light entering the room: InteriorLighting::transmitted_flux,
+// the sum over all the glass of beam and sky), d D65 (sRGB's white), and the degree of adaptation
+//     D = F · (1 − (1/3.6) · exp((−L_A − 42) / 92)),  F = 1 (an average surround), L_A the adapting
+// luminance: the room's mean luminance (InteriorLighting::mean_luminance_cd_m2). D is 0.80 at 0 cd/m²,
+// 0.83 at 10 and 0.89 at 100: the eye never adapts fully, so a room lit through blue glass still looks
+// a little blue. The adapting white's own luminance is kept (D = 1 maps it to the grey of its Y).
+//
+// Per frame: the white follows the instant's light (adaptation is fast beside the day's changes; the
+// exposure, which shows the day's brightness, is fixed for a time-lapse, core/exposure.h). A frame
+// without an interior, or without light in it, is not adapted (the identity).
+#include <array>
+#include <optional>
+#include <string_view>
+
+#include "core/spectrum.h"
+
+namespace vitrail {
+
+struct InteriorLighting;
+
+/// A linear map of linear sRGB (rows R, G, B): the identity by default.
+struct Adaptation {
+  std::array<std::array<double, 3>, 3> m{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  Rgb apply(const Rgb& c) const {
+    return {m[0][0] * c.r + m[0][1] * c.g + m[0][2] * c.b, m[1][0] * c.r + m[1][1] * c.g + m[1][2] * c.b,
+            m[2][0] * c.r + m[2][1] * c.g + m[2][2] * c.b};
+  }
+  bool identity() const;
+};
+
+/// CIE 159:2004's CAT02 matrix, XYZ → the sharpened cone space (rows R, G, B).
+inline constexpr double kCat02[3][3] = {{0.7328, 0.4296, -0.1624}, {-0.7036, 1.6975, 0.0061}, {0.0030, 0.0136, 0.9834}};
+
+/// CIECAM02's degree of adaptation D for an adapting luminance l_a (cd/m², < 0 taken as 0), F = 1.
+double adaptation_degree(double l_a_cd_m2);
+
+/// The von Kries map (above) from the adapting white `white` (XYZ, any scale, Y > 0) toward D65 with
+/// degree `degree` ∈ [0, 1]. The identity when the white is not a usable colour (Y ≤ 0, a cone
+/// response ≤ 0, not finite).
+Adaptation adaptation_to_d65(const Xyz& white, double degree);
+
+/// `--adaptation`: room (the default: adapted to the light of the room) or none.
+enum class AdaptationMode { room, none };
+/// InputError "--adaptation 'TEXT': …" for anything else.
+AdaptationMode parse_adaptation(std::string_view text);
+
+/// The adaptation for a frame: to its room's light in `room` mode when the frame has an interior
+/// with light in it; otherwise the identity.
+Adaptation frame_adaptation(const std::optional<InteriorLighting>& interior, AdaptationMode mode);
+
+}  // namespace vitrail

@@ -1,0 +1,115 @@
+// The eye's chromatic adaptation (core/chromatic_adaptation.h): CIECAM02's degree of adaptation and
+// the von Kries map to D65 in the CAT02 cone space.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <algorithm>
+#include <limits>
+
+#include <glm/vec3.hpp>
+
+#include "core/chromatic_adaptation.h"
+#include "core/error.h"
+#include "core/pane_lighting.h"
+#include "core/spectrum.h"
+
+namespace vitrail {
+namespace {
+
+glm::dvec3 cone(const Xyz& c) {
+  return {kCat02[0][0] * c.x + kCat02[0][1] * c.y + kCat02[0][2] * c.z, kCat02[1][0] * c.x + kCat02[1][1] * c.y + kCat02[1][2] * c.z,
+          kCat02[2][0] * c.x + kCat02[2][1] * c.y + kCat02[2][2] * c.z};
+}
+
+// The light of St. Vitus at noon on 16 December (InteriorLighting::transmitted_flux's chromaticity
+// x 0.332, y 0.276): through mostly ruby, cobalt and manganese glass, a purple.
+const Xyz kPurple{0.332 / 0.276, 1.0, (1 - 0.332 - 0.276) / 0.276};
+
+TEST(ChromaticAdaptation, DegreeIsCiecam02s) {
+  // CIE 159:2004: D = F (1 − (1/3.6) e^{(−L_A − 42)/92}), F = 1; the CIECAM02 worked example has
+  // L_A = 318.31 cd/m² and D = 0.994.
+  EXPECT_NEAR(adaptation_degree(318.31), 0.9944, 1e-4);
+  EXPECT_NEAR(adaptation_degree(0.0), 1.0 - std::exp(-42.0 / 92.0) / 3.6, 1e-15);
+  EXPECT_NEAR(adaptation_degree(0.0), 0.824, 1e-3);
+  EXPECT_EQ(adaptation_degree(-5.0), adaptation_degree(0.0));
+  EXPECT_LT(adaptation_degree(10.0), adaptation_degree(100.0));  // brighter rooms adapt more
+  EXPECT_DOUBLE_EQ(adaptation_degree(std::numeric_limits<double>::infinity()), adaptation_degree(0.0));  // not finite: 0 cd/m²
+}
+
+TEST(ChromaticAdaptation, FullAdaptationMakesTheWhiteGreyAtItsLuminance) {
+  const Adaptation a = adaptation_to_d65(kPurple, 1.0);
+  const Rgb w = a.apply(xyz_to_linear_srgb(kPurple));
+  // The two IEC matrices are inverses to their 4 decimals.
+  EXPECT_NEAR(w.r, 1.0, 2e-3);
+  EXPECT_NEAR(w.g, 1.0, 2e-3);
+  EXPECT_NEAR(w.b, 1.0, 2e-3);
+  // Scale does not matter: the same map for the white at any luminance.
+  const Adaptation b = adaptation_to_d65({3 * kPurple.x, 3 * kPurple.y, 3 * kPurple.z}, 1.0);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(a.m[r][c], b.m[r][c], 1e-12);
+}
+
+TEST(ChromaticAdaptation, PartialAdaptationMovesTheWhiteByDInConeSpace) {
+  // g_c c_w = D Y_w c_d + (1 − D) c_w: the adapted white's cone responses are the mix of the
+  // D65 white's (at the white's luminance) and its own.
+  const double d = 0.6;
+  const Adaptation a = adaptation_to_d65(kPurple, d);
+  const Xyz adapted = linear_srgb_to_xyz(a.apply(xyz_to_linear_srgb(kPurple)));
+  const glm::dvec3 got = cone(adapted), own = cone(kPurple), d65 = cone(linear_srgb_to_xyz({1, 1, 1}));
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], d * d65[c] + (1 - d) * own[c], 2e-3) << c;
+}
+
+TEST(ChromaticAdaptation, NoAdaptationIsTheIdentity) {
+  const Adaptation none = adaptation_to_d65(kPurple, 0.0);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(none.m[r][c], r == c ? 1.0 : 0.0, 1e-12);
+  // D65 itself needs no adaptation.
+  const Adaptation d65 = adaptation_to_d65(linear_srgb_to_xyz({1, 1, 1}), 1.0);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(d65.m[r][c], r == c ? 1.0 : 0.0, 1e-12);
+  // Unusable whites give the exact identity.
+  EXPECT_TRUE(adaptation_to_d65({0, 0, 0}, 1.0).identity());
+  EXPECT_TRUE(adaptation_to_d65({1, -1, 1}, 1.0).identity());
+  EXPECT_TRUE(adaptation_to_d65({std::nan(""), 1, 1}, 1.0).identity());
+  EXPECT_TRUE(Adaptation{}.identity());
+}
+
+TEST(ChromaticAdaptation, GreyStoneUnderPurpleLightLooksNearlyGrey) {
+  // Stone of reflectance 0.35 in the purple light: its colour is the light's. Adapted at CIECAM02's
+  // D for a dim room, its chroma falls to about a fifth (what 1 − D leaves).
+  const Rgb stone = xyz_to_linear_srgb({0.35 * kPurple.x, 0.35 * kPurple.y, 0.35 * kPurple.z});
+  const double d = adaptation_degree(5.0);
+  const Rgb seen = adaptation_to_d65(kPurple, d).apply(stone);
+  const auto spread = [](const Rgb& c) { return (std::max({c.r, c.g, c.b}) - std::min({c.r, c.g, c.b})) / (c.r + c.g + c.b); };
+  EXPECT_GT(spread(stone), 0.2);
+  EXPECT_LT(spread(seen), 0.3 * spread(stone));
+  EXPECT_GT(spread(seen), 0.05 * spread(stone));  // … but not to grey: the eye never adapts fully
+}
+
+TEST(ChromaticAdaptation, FrameAdaptationNeedsAnInteriorWithLight) {
+  EXPECT_TRUE(frame_adaptation(std::nullopt, AdaptationMode::room).identity());
+  InteriorLighting light;
+  EXPECT_TRUE(frame_adaptation(light, AdaptationMode::room).identity());  // night: no flux
+  light.transmitted_flux = kPurple;
+  light.mean_luminance_cd_m2 = 20.0;
+  const Adaptation a = frame_adaptation(light, AdaptationMode::room);
+  EXPECT_FALSE(a.identity());
+  const Adaptation b = adaptation_to_d65(kPurple, adaptation_degree(20.0));
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) EXPECT_DOUBLE_EQ(a.m[r][c], b.m[r][c]);
+  EXPECT_TRUE(frame_adaptation(light, AdaptationMode::none).identity());
+}
+
+TEST(ChromaticAdaptation, ParsesItsOption) {
+  EXPECT_EQ(parse_adaptation("room"), AdaptationMode::room);
+  EXPECT_EQ(parse_adaptation("none"), AdaptationMode::none);
+  try {
+    parse_adaptation("d65");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--adaptation 'd65': expected room or none");
+  }
+}
+
+}  // namespace
+}  // namespace vitrail
