@@ -174,7 +174,17 @@ void InteriorPass::build_haze() {
   // The shafts' programs, the panes as world triangles and the beam map: made once, the first time haze is on.
   if (options_.haze_steps < 1 || options_.haze_steps > 256) throw InputError("haze steps must be 1..256");
   beammap_ = std::make_unique<Program>(Program::embedded({"beammap.vert", "beammap.frag"}));
-  haze_ = std::make_unique<Program>(Program::embedded({"haze.vert", "haze.frag"}));  // with shader_constants()
+  if (options_.haze_factor < 1 || options_.haze_factor > 4) throw InputError("haze factor must be 1..4");
+  if (options_.haze_factor == 1) {
+    haze_ = std::make_unique<Program>(Program::embedded({"haze.vert", "haze.frag"}));  // with shader_constants()
+  } else {
+    const Shader vert = Shader::embedded("haze.vert");
+    const Shader frag(GL_FRAGMENT_SHADER,
+                      shader_with_prelude(shaders::shader_source("haze.frag"), "#define VITRAIL_HAZE_LOW 1\n" + shader_constants() + "#line 2\n"),
+                      "haze.frag");
+    haze_ = std::make_unique<Program>(std::initializer_list<std::reference_wrapper<const Shader>>{std::cref(vert), std::cref(frag)});
+    hazeup_ = std::make_unique<Program>(Program::embedded({"haze.vert", "hazeup.frag"}));
+  }
   // Every pane as world triangles with its window's normal and its index (beammap.vert).
   struct PaneVertex {
     float position[3], normal[3];
@@ -255,11 +265,20 @@ void InteriorPass::draw_haze(const Framebuffer& frame, const glm::dmat4& view_pr
   if (!haze_target_ || haze_target_->texture() != frame.color_texture() || haze_target_->width() != frame.width() ||
       haze_target_->height() != frame.height())
     haze_target_ = std::make_unique<ColorTarget>(frame.color_texture(), frame.width(), frame.height());
-  haze_target_->begin(false);
+  const int f = options_.haze_factor;
+  const int low_w = (frame.width() + f - 1) / f, low_h = (frame.height() + f - 1) / f;
+  if (f > 1) {  // the march into the low-resolution target, no blending
+    if (!haze_low_ || haze_low_->width() != low_w || haze_low_->height() != low_h)
+      haze_low_ = std::make_unique<ColorTarget>(low_w, low_h);
+    haze_low_->begin(false);
+    glDisable(GL_BLEND);
+  } else {
+    haze_target_->begin(false);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_SRC1_COLOR);  // frame · e^{−σ_t D} + in-scattered light
+  }
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_ONE, GL_SRC1_COLOR);  // frame · e^{−σ_t D} + in-scattered light
   haze_->use();
   const glm::mat4 inverse(glm::inverse(view_projection));
   glUniformMatrix4fv(haze_uniform::kInverseViewProjection, 1, GL_FALSE, glm::value_ptr(inverse));
@@ -272,11 +291,26 @@ void InteriorPass::draw_haze(const Framebuffer& frame, const glm::dmat4& view_pr
   glUniform3f(haze_uniform::kHaze, static_cast<float>(h.scattering_per_m), static_cast<float>(h.extinction_per_m()), static_cast<float>(h.g));
   glUniform1i(haze_uniform::kSteps, options_.haze_steps);
   glUniform2f(haze_uniform::kSize, static_cast<float>(frame.width()), static_cast<float>(frame.height()));
+  glUniform1i(haze_uniform::kFactor, f);
   glBindTextureUnit(0, interior_map_.texture());
   glBindTextureUnit(2, frame.depth_texture());
   glBindTextureUnit(3, beam_map_->texture());
   empty_vao_.bind();
   glDrawArrays(GL_TRIANGLES, 0, 3);
+  if (f > 1) {  // up to the frame's resolution, depth-aware, and onto the frame
+    haze_target_->begin(false);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_SRC1_COLOR);
+    hazeup_->use();
+    glUniformMatrix4fv(haze_uniform::kInverseViewProjection, 1, GL_FALSE, glm::value_ptr(inverse));
+    glUniform3f(haze_uniform::kCamera, static_cast<float>(camera.x), static_cast<float>(camera.y), static_cast<float>(camera.z));
+    glUniform3f(haze_uniform::kHaze, static_cast<float>(h.scattering_per_m), static_cast<float>(h.extinction_per_m()), static_cast<float>(h.g));
+    glUniform2f(haze_uniform::kSize, static_cast<float>(frame.width()), static_cast<float>(frame.height()));
+    glUniform1i(haze_uniform::kFactor, f);
+    glBindTextureUnit(2, frame.depth_texture());
+    glBindTextureUnit(4, haze_low_->texture());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  }
   glDisable(GL_BLEND);
   // Back to the default: a dual-source blend function left set makes Mesa refuse the next draw into the
   // renderer's several colour attachments (GL_INVALID_OPERATION), even with blending off (the GUI's next frame).

@@ -26,6 +26,8 @@ struct InteriorOptions {
   double max_edge_m = 2.0;       ///< tessellation of the mesh (the sky term is carried per vertex)
   Haze haze;                    ///< light shafts; off (σ_s = 0): no beam map, no shaft pass
   int haze_steps = 48;          ///< ray-march steps per pixel (1..256)
+  int haze_factor = 2;          ///< the shafts are marched once per haze_factor² pixels (1..4; 1: every pixel),
+                                ///< then brought to the frame's resolution depth-aware (hazeup.frag)
   int beam_map_size = 1024;     ///< texels per side of the shafts' beam map
 };
 
@@ -76,11 +78,11 @@ private:
   std::vector<glm::vec3> sun_dirs_;
   std::vector<GLint> facing_;  // windows whose outward normal faces the sun
   // Light shafts (only with haze on).
-  std::unique_ptr<Program> beammap_, haze_;
+  std::unique_ptr<Program> beammap_, haze_, hazeup_;  // haze_ is the low-resolution variant when haze_factor > 1
   Buffer pane_vertices_world_;
   VertexArray pane_vao_, empty_vao_;
   std::size_t pane_vertex_count_ = 0;
-  std::unique_ptr<ColorTarget> beam_map_, haze_target_;
+  std::unique_ptr<ColorTarget> beam_map_, haze_target_, haze_low_;
 };
 
 }  // namespace vitrail::gpu

@@ -87,6 +87,7 @@ std::string shader_constants() {
   location("VITRAIL_LOC_HAZE_HAZE", haze_uniform::kHaze);
   location("VITRAIL_LOC_HAZE_STEPS", haze_uniform::kSteps);
   location("VITRAIL_LOC_HAZE_SIZE", haze_uniform::kSize);
+  location("VITRAIL_LOC_HAZE_FACTOR", haze_uniform::kFactor);
   location("VITRAIL_LOC_BEAMMAP_SUN_VIEW_PROJECTION", beammap_uniform::kSunViewProjection);
   location("VITRAIL_LOC_BEAMMAP_SUN", beammap_uniform::kSun);
   location("VITRAIL_LOC_BEAMMAP_SUN_MATRIX", beammap_uniform::kSunMatrix);

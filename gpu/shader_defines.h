@@ -64,6 +64,7 @@ inline constexpr int kDepthM = 5;  ///< u_depth_m (float)
 inline constexpr int kHaze = 6;  ///< u_haze (vec3)
 inline constexpr int kSteps = 7;  ///< u_steps (int)
 inline constexpr int kSize = 8;  ///< u_size (vec2)
+inline constexpr int kFactor = 9;  ///< u_factor (int: frame pixels per low-resolution pixel; haze.frag, hazeup.frag)
 }  // namespace haze_uniform
 
 /// Uniform locations of the beammap program (beammap.vert, beammap.frag): VITRAIL_LOC_BEAMMAP_<NAME>.

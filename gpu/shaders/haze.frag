@@ -3,6 +3,10 @@
 // frame's depth holds, by a ray march of u_steps jittered steps:
 //   L_in = σ_s p(ω·L) Σ_i E(x_i) V(x_i) e^{−σ_t s_i} Δs,   E from the beam map, V from the interior
 //   sun map; the surface behind is dimmed by e^{−σ_t D} (dual-source blending: dst · T + L_in).
+// The VITRAIL_HAZE_LOW variant marches one ray per u_factor × u_factor block of the frame (the ray of
+// the block's lower-left pixel) into a low-resolution target: rgb the in-scattered radiance, alpha its
+// luminance; hazeup.frag brings it to the frame's resolution, depth-aware, and dims the surface there.
+// The sun map's lookup is affine along the ray (an orthographic map): c(s) = c(0) + s · dc/ds.
 layout(location = VITRAIL_LOC_HAZE_INVERSE_VIEW_PROJECTION) uniform mat4 u_inverse_view_projection;
 layout(location = VITRAIL_LOC_HAZE_CAMERA) uniform vec3 u_camera;
 layout(location = VITRAIL_LOC_HAZE_SUN) uniform vec3 u_sun;
@@ -12,25 +16,32 @@ layout(location = VITRAIL_LOC_HAZE_DEPTH_M) uniform float u_depth_m;
 layout(location = VITRAIL_LOC_HAZE_HAZE) uniform vec3 u_haze;  // σ_s, σ_t (1/m), g
 layout(location = VITRAIL_LOC_HAZE_STEPS) uniform int u_steps;
 layout(location = VITRAIL_LOC_HAZE_SIZE) uniform vec2 u_size;  // frame, pixels
+layout(location = VITRAIL_LOC_HAZE_FACTOR) uniform int u_factor;  // frame pixels per target pixel (VITRAIL_HAZE_LOW; 1 otherwise)
 layout(binding = 0) uniform sampler2DShadow u_interior_depth;
 layout(binding = 2) uniform sampler2D u_frame_depth;
 layout(binding = 3) uniform sampler2D u_beam_map;
 
+#ifdef VITRAIL_HAZE_LOW
+layout(location = 0) out vec4 o_inscatter;                 // linear sRGB radiance; alpha: luminance cd/m2
+#else
 layout(location = 0, index = 0) out vec4 o_inscatter;     // linear sRGB radiance; alpha: luminance cd/m2
 layout(location = 0, index = 1) out vec4 o_transmittance;  // e^{−σ_t D} for every channel
+#endif
 
 const float PI = 3.14159265358979;
 const mat3 XYZ_TO_LINEAR_SRGB = VITRAIL_XYZ_TO_LINEAR_SRGB;  // core kXyzToLinearSrgb (gpu/shader_defines.h)
 
 void main() {
-  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  ivec2 pixel = ivec2(gl_FragCoord.xy) * u_factor;
   float depth = texelFetch(u_frame_depth, pixel, 0).r;
   if (depth >= 1.0) {  // nothing drawn here
     o_inscatter = vec4(0.0);
+#ifndef VITRAIL_HAZE_LOW
     o_transmittance = vec4(1.0);
+#endif
     return;
   }
-  vec4 w = u_inverse_view_projection * vec4(gl_FragCoord.xy / u_size * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
+  vec4 w = u_inverse_view_projection * vec4((vec2(pixel) + 0.5) / u_size * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
   vec3 end = w.xyz / w.w;
   vec3 ray = end - u_camera;
   float distance = length(ray);
@@ -41,15 +52,19 @@ void main() {
   // few steps inside a thin shaft average out over a pixel's neighbourhood instead of speckling it.
   float jitter = fract(52.9829189 * fract(dot(vec2(pixel), vec2(0.06711056, 0.00583715))));
   vec3 sum = vec3(0.0);
+  vec3 c0 = (u_sun_matrix * vec4(u_camera, 1.0)).xyz, dc = mat3(u_sun_matrix) * omega;
+  float bias = (u_texel_m + 0.01) / u_depth_m;
   for (int i = 0; i < u_steps; ++i) {
     float s = (float(i) + jitter) * ds;
-    vec4 c = u_sun_matrix * vec4(u_camera + s * omega, 1.0);
-    float lit = texture(u_interior_depth, vec3(c.xy, c.z - (u_texel_m + 0.01) / u_depth_m));
+    vec3 c = c0 + s * dc;
+    float lit = texture(u_interior_depth, vec3(c.xy, c.z - bias));
     if (lit > 0.0) sum += texture(u_beam_map, c.xy).rgb * (lit * exp(-sigma_t * s));
   }
   float d = 1.0 + g * g - 2.0 * g * dot(omega, u_sun);
   float phase = (1.0 - g * g) / (4.0 * PI * d * sqrt(d));
   vec3 xyz = sigma_s * phase * ds * sum;
   o_inscatter = vec4(XYZ_TO_LINEAR_SRGB * xyz, VITRAIL_EFFICACY * xyz.y);
+#ifndef VITRAIL_HAZE_LOW
   o_transmittance = vec4(exp(-sigma_t * distance));
+#endif
 }

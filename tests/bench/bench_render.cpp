@@ -10,6 +10,7 @@
 #include "core/civil_time.h"
 #include "core/data_path.h"
 #include "core/frame.h"
+#include "core/haze.h"
 #include "gpu/context.h"
 #include "gpu/renderer.h"
 
@@ -167,6 +168,44 @@ void BM_Masonry(benchmark::State& state) {
   state.SetLabel(on ? "masonry" : "flat stone");
 }
 BENCHMARK(BM_Masonry)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Repetitions(5);
+
+// The interior frame (issue 11's targets: ≥ 30 fps without haze, ≥ 15 fps with it; docs/performance.md
+// "Interior"): the balanced frame of the default scene with its interior at 1280×720. Arg 0 is the case:
+// 0 the afternoon (15:00) from the scene's own view; 1 the same from --view floor; 2 the afternoon with
+// haze 0.05 /m (the light shafts); 3 the sun moving, as in a time-lapse or a GUI scrub: frames of 15:00
+// and 15:01 alternate, so every frame redraws the sun maps (and the beam map with haze); 4 the night
+// (23:30); 5 the haze of 2 marched at every pixel (haze_factor 1, not once per 2 × 2). Process CPU time (llvmpipe renders on this process's threads); run with
+// --benchmark_enable_random_interleaving=true and compare medians.
+void BM_Interior(benchmark::State& state) {
+  const int c = static_cast<int>(state.range(0));
+  frame_for("balanced");
+  Setup& s = setup();
+  const FramePipeline& p = *s.pipelines["balanced/scene"];
+  const Zone zone = Zone::parse(s.scene.site.zone);
+  static std::map<std::string, Frame> frames;
+  for (const char* t : {"2026-06-21T15:00:00", "2026-06-21T15:01:00", "2026-06-21T23:30:00"})
+    if (!frames.count(t)) frames[t] = p.at(parse_iso8601(t, zone));
+  const Frame& a = frames[c == 4 ? "2026-06-21T23:30:00" : "2026-06-21T15:00:00"];
+  const Frame& b = frames[c == 3 ? "2026-06-21T15:01:00" : c == 4 ? "2026-06-21T23:30:00" : "2026-06-21T15:00:00"];
+  gpu::InteriorOptions io;
+  if (c == 5) io.haze_factor = 1;  // the shafts marched at every pixel
+  gpu::Renderer r(s.scene, p.features(), 1280, 720, io);
+  if (c == 1)
+    for (const NamedView& v : s.scene.views)
+      if (v.name == "floor") r.set_camera(v.camera);
+  if (c == 2 || c == 5) r.set_haze(parse_haze("0.05"));
+  r.draw(a.lighting);  // llvmpipe compiles the shaders at their first draw: not part of a frame
+  glFinish();
+  bool odd = false;
+  for (auto _ : state) {
+    r.draw((odd ? b : a).lighting);
+    glFinish();
+    odd = !odd;
+  }
+  const char* labels[] = {"day", "day, floor view", "day, haze 0.05", "day, sun moving", "night", "day, haze 0.05 at every pixel"};
+  state.SetLabel(labels[c]);
+}
+BENCHMARK(BM_Interior)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Repetitions(5);
 
 // The CPU side of a frame: sun, daylight, sky, occlusion and the per-pane spectral lighting.
 void BM_FrameLighting(benchmark::State& state) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 #include "core/frame.h"
 #include "tests/support/fixed_sun.h"
@@ -188,6 +189,63 @@ TEST_F(InteriorGpu, NoInteriorComputesNone) {
   EXPECT_EQ(renderer.interior(), nullptr);
   const Frame frame = pipeline.at(sun_at(180, 35));
   EXPECT_FALSE(frame.lighting.interior.has_value());
+}
+
+// The shafts marched once per 2 × 2 pixels (InteriorOptions::haze_factor 2, the default) and brought up
+// depth-aware, against every pixel marched (factor 1), on box_pier from its own view: the beam from the
+// window crosses the room beside and behind the pier. The in-scattered luminance of a pixel is
+// I = L_hazy − e^{−σ_t D} L_clear, D from the reference's ray through the pixel; compared where the
+// full-resolution I is at least a tenth of its largest, off the geometry's edges. At 48 steps both
+// frames carry their own jitter noise; at 256 what is left is mostly the resolution.
+TEST_F(InteriorGpu, ShaftsMarchedPerTwoByTwoPixelsMatchEveryPixelMarched) {
+  const Scene scene = load_scene(kScenes / "box_pier.toml");
+  const FramePipeline pipeline(scene);
+  const Frame frame = pipeline.at(sun_at(180, 35));
+  const InteriorReference ref(scene);
+  constexpr int kW = 160, kH = 120;
+  Renderer clear(scene, pipeline.features(), kW, kH);
+  const RenderedFrame base = clear.render(frame.lighting);
+  const Haze haze = parse_haze("0.05");
+  for (int steps : {48, 256}) {
+    std::vector<RenderedFrame> hazy;
+    for (int factor : {1, 2}) {
+      InteriorOptions o;
+      o.haze = haze;
+      o.haze_steps = steps;
+      o.haze_factor = factor;
+      Renderer r(scene, pipeline.features(), kW, kH, o);
+      hazy.push_back(r.render(frame.lighting));
+    }
+    std::vector<double> full(base.luminance.size(), -1), half(base.luminance.size(), -1);
+    double largest = 0;
+    for (int j = 0; j < kH; ++j)
+      for (int i = 0; i < kW; ++i) {
+        const std::size_t k = base.index(i, j);
+        if (base.edge[k]) continue;
+        const auto hit = ref.intersect(clear.camera().position, clear.camera().ray(i, j));
+        if (!hit) continue;
+        const double t = std::exp(-haze.extinction_per_m() * hit->t) * base.luminance[k];
+        full[k] = hazy[0].luminance[k] - t;
+        half[k] = hazy[1].luminance[k] - t;
+        largest = std::max(largest, full[k]);
+      }
+    ASSERT_GT(largest, 0);
+    std::vector<double> relative;
+    double sum_full = 0, sum_diff = 0;
+    for (std::size_t k = 0; k < full.size(); ++k) {
+      if (full[k] < 0.1 * largest) continue;
+      relative.push_back(std::abs(half[k] - full[k]) / full[k]);
+      sum_full += full[k];
+      sum_diff += std::abs(half[k] - full[k]);
+    }
+    ASSERT_GT(relative.size(), static_cast<std::size_t>(kW * kH / 20));
+    std::sort(relative.begin(), relative.end());
+    const double median = relative[relative.size() / 2], p95 = relative[relative.size() * 95 / 100];
+    std::printf("[ shafts   ] %d steps, %zu pixels in the beam: |I_2x2 - I_1x1| / I_1x1 median %.4f, p95 %.4f; over the beam %.4f\n",
+                steps, relative.size(), median, p95, sum_diff / sum_full);
+    EXPECT_LT(sum_diff / sum_full, steps == 256 ? 0.018 : 0.04);  // plain bilinear (no depth weight): 0.025 and 0.044
+    EXPECT_LT(p95, steps == 256 ? 0.08 : 0.20);
+  }
 }
 
 }  // namespace
