@@ -26,8 +26,9 @@ struct InteriorOptions {
   double max_edge_m = 2.0;       ///< tessellation of the mesh (the sky term is carried per vertex)
   Haze haze;                    ///< light shafts; off (σ_s = 0): no beam map, no shaft pass
   int haze_steps = 48;          ///< ray-march steps per pixel (1..256)
-  int haze_factor = 2;          ///< the shafts are marched once per haze_factor² pixels (1..4; 1: every pixel),
-                                ///< then brought to the frame's resolution depth-aware (hazeup.frag)
+  int haze_factor = 1;          ///< the shafts are marched once per haze_factor² pixels (1..4; 1: every pixel),
+                                ///< then brought to the frame's resolution depth-aware (hazeup.frag); 2 is
+                                ///< 0.67-0.81× the hazy frame's CPU with a coarser grain (docs/interior.md)
   int beam_map_size = 1024;     ///< texels per side of the shafts' beam map
 };
 

@@ -50,7 +50,7 @@ void main() {
   float ds = distance / float(u_steps);
   // Interleaved gradient noise (Jimenez 2014): neighbouring pixels take well-spread offsets, so the
   // few steps inside a thin shaft average out over a pixel's neighbourhood instead of speckling it.
-  float jitter = fract(52.9829189 * fract(dot(vec2(pixel), vec2(0.06711056, 0.00583715))));
+  float jitter = fract(52.9829189 * fract(dot(gl_FragCoord.xy - 0.5, vec2(0.06711056, 0.00583715))));  // the target's own pixel
   vec3 sum = vec3(0.0);
   vec3 c0 = (u_sun_matrix * vec4(u_camera, 1.0)).xyz, dc = mat3(u_sun_matrix) * omega;
   float bias = (u_texel_m + 0.01) / u_depth_m;

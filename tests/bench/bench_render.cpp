@@ -174,7 +174,7 @@ BENCHMARK(BM_Masonry)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->MeasureP
 // 0 the afternoon (15:00) from the scene's own view; 1 the same from --view floor; 2 the afternoon with
 // haze 0.05 /m (the light shafts); 3 the sun moving, as in a time-lapse or a GUI scrub: frames of 15:00
 // and 15:01 alternate, so every frame redraws the sun maps (and the beam map with haze); 4 the night
-// (23:30); 5 the haze of 2 marched at every pixel (haze_factor 1, not once per 2 × 2). Process CPU time (llvmpipe renders on this process's threads); run with
+// (23:30); 5 the haze of 2 marched once per 2 × 2 pixels (haze_factor 2). Process CPU time (llvmpipe renders on this process's threads); run with
 // --benchmark_enable_random_interleaving=true and compare medians.
 void BM_Interior(benchmark::State& state) {
   const int c = static_cast<int>(state.range(0));
@@ -188,7 +188,7 @@ void BM_Interior(benchmark::State& state) {
   const Frame& a = frames[c == 4 ? "2026-06-21T23:30:00" : "2026-06-21T15:00:00"];
   const Frame& b = frames[c == 3 ? "2026-06-21T15:01:00" : c == 4 ? "2026-06-21T23:30:00" : "2026-06-21T15:00:00"];
   gpu::InteriorOptions io;
-  if (c == 5) io.haze_factor = 1;  // the shafts marched at every pixel
+  if (c == 5) io.haze_factor = 2;  // the shafts marched once per 2 × 2 pixels
   gpu::Renderer r(s.scene, p.features(), 1280, 720, io);
   if (c == 1)
     for (const NamedView& v : s.scene.views)
@@ -202,7 +202,7 @@ void BM_Interior(benchmark::State& state) {
     glFinish();
     odd = !odd;
   }
-  const char* labels[] = {"day", "day, floor view", "day, haze 0.05", "day, sun moving", "night", "day, haze 0.05 at every pixel"};
+  const char* labels[] = {"day", "day, floor view", "day, haze 0.05", "day, sun moving", "night", "day, haze 0.05 marched per 2 x 2 pixels"};
   state.SetLabel(labels[c]);
 }
 BENCHMARK(BM_Interior)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Repetitions(5);
