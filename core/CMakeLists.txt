@@ -45,6 +45,7 @@ add_library(vitrail_core STATIC
   windows.cpp
   window_visibility.cpp
   svg_design.cpp
+  svg_document.cpp
   glass_colour.cpp
   svg_export.cpp
   svg_path.cpp

@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/glass_colour.h"
 #include "core/glass.h"
+#include "core/svg_document.h"
 #include "core/svg_path.h"
 #include "core/text.h"
 
@@ -47,86 +48,8 @@ constexpr double kMaxExtentM = 1e4;    // no window is 10 km wide; beyond this t
 constexpr double kSliverWidthM = 1e-4, kSliverAreaM2 = 1e-6;
 constexpr double kThinOverlapM = 1.5e-3;
 
-struct Source {
-  std::string name;
-  std::string_view text;
-
-  std::string where(std::size_t offset) const {
-    offset = std::min(offset, text.size());
-    std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i < offset; ++i) {
-      if (text[i] == '\n') ++line, col = 1;
-      else ++col;
-    }
-    return name + ":" + std::to_string(line) + ":" + std::to_string(col);
-  }
-  [[noreturn]] void fail(std::size_t offset, const std::string& message) const {
-    throw InputError(where(offset) + ": " + message);
-  }
-  std::size_t element_offset(const pugi::xml_node& n) const {
-    const std::ptrdiff_t o = n.offset_debug();
-    return o < 0 ? 0 : static_cast<std::size_t>(o);
-  }
-  // Where the value of attribute `name` of the element at `element` begins (the element's start when
-  // it cannot be found, e.g. after entity expansion).
-  std::size_t attribute_offset(std::size_t element, std::string_view name) const {
-    std::size_t i = element;
-    char quote = 0;
-    while (i < text.size()) {
-      const char ch = text[i];
-      if (quote) {
-        if (ch == quote) quote = 0;
-        ++i;
-        continue;
-      }
-      if (ch == '"' || ch == '\'') {
-        quote = ch;
-        ++i;
-        continue;
-      }
-      if (ch == '>') break;
-      if (text.compare(i, name.size(), name) == 0 && i > 0 && std::isspace(static_cast<unsigned char>(text[i - 1]))) {
-        std::size_t j = i + name.size();
-        while (j < text.size() && std::isspace(static_cast<unsigned char>(text[j]))) ++j;
-        if (j < text.size() && text[j] == '=') {
-          ++j;
-          while (j < text.size() && std::isspace(static_cast<unsigned char>(text[j]))) ++j;
-          if (j < text.size() && (text[j] == '"' || text[j] == '\'')) return j + 1;
-        }
-      }
-      ++i;
-    }
-    return element;
-  }
-};
-
-// A property value and where it is written.
-struct Prop {
-  std::string value;
-  std::size_t offset = 0;
-};
-
-// Presentation attribute or style property `name` of an element (style wins, as in CSS).
-std::optional<Prop> property(const Source& src, const pugi::xml_node& n, std::string_view name) {
-  const std::size_t el = src.element_offset(n);
-  if (const pugi::xml_attribute style = n.attribute("style")) {
-    const std::string_view s = style.value();
-    std::size_t i = 0;
-    while (i < s.size()) {
-      const std::size_t semi = std::min(s.find(';', i), s.size());
-      const std::string_view decl = s.substr(i, semi - i);
-      const std::size_t colon = decl.find(':');
-      if (colon != std::string_view::npos && trim(decl.substr(0, colon)) == name) {
-        const std::string_view v = trim(decl.substr(colon + 1));
-        const std::size_t lead = decl.substr(colon + 1).find_first_not_of(" \t\r\n");
-        return Prop{std::string(v), src.attribute_offset(el, "style") + i + colon + 1 + (lead == std::string_view::npos ? 0 : lead)};
-      }
-      i = semi + 1;
-    }
-  }
-  if (const pugi::xml_attribute a = n.attribute(std::string(name).c_str())) return Prop{a.value(), src.attribute_offset(el, name)};
-  return std::nullopt;
-}
+using svg::Prop;
+using svg::Source;
 
 struct Style {
   svg::Affine ctm;
@@ -206,10 +129,7 @@ public:
 
   SvgDesign read() {
     pugi::xml_document doc;
-    const pugi::xml_parse_result r = doc.load_buffer(src_.text.data(), src_.text.size(), pugi::parse_default, pugi::encoding_utf8);
-    if (!r) src_.fail(static_cast<std::size_t>(std::max<std::ptrdiff_t>(r.offset, 0)), std::string("XML: ") + r.description());
-    const pugi::xml_node root = doc.document_element();
-    if (local_name(root) != "svg") src_.fail(src_.element_offset(root), "the root element is <" + clip_for_message(root.name(), 40) + ">, not <svg>");
+    const pugi::xml_node root = svg::load_document(doc, src_);
     Style style;
     style.ctm = viewport(root);
     walk(root, style);
@@ -226,24 +146,6 @@ private:
   std::map<std::tuple<std::string, std::string, std::string>, std::size_t> colour_index_;
   std::vector<double> strokes_mm_;
   double tolerance_ = 0.001;
-
-  static std::string_view local_name(const pugi::xml_node& n) {
-    std::string_view s = n.name();
-    const std::size_t colon = s.rfind(':');
-    return colon == std::string_view::npos ? s : s.substr(colon + 1);
-  }
-
-  double number_attr(const pugi::xml_node& n, const char* name, double fallback, bool non_negative) const {
-    const pugi::xml_attribute a = n.attribute(name);
-    if (!a) return fallback;
-    std::string_view v = trim(a.value());
-    if (v.size() > 2 && v.substr(v.size() - 2) == "px") v.remove_suffix(2);
-    const auto d = parse_double(v);
-    const std::size_t at = src_.attribute_offset(src_.element_offset(n), name);
-    if (!d) src_.fail(at, std::string(name) + " '" + clip_for_message(a.value(), 40) + "' must be a number (user units)");
-    if (non_negative && *d < 0) src_.fail(at, std::string(name) + " must not be negative");
-    return *d;
-  }
 
   // Parses "120mm" (or "120" = px) into metres; nullopt for an absent or relative (%) length.
   std::optional<double> length_m(const pugi::xml_node& n, const char* name) const {
@@ -267,16 +169,8 @@ private:
     const std::size_t el = src_.element_offset(root);
     const std::optional<double> wm = length_m(root, "width"), hm = length_m(root, "height");
     double x0 = 0, y0 = 0, vw = 0, vh = 0;
-    if (const pugi::xml_attribute vb = root.attribute("viewBox")) {
-      const std::size_t at = src_.attribute_offset(el, "viewBox");
-      std::vector<double> v;
-      try {
-        v = svg::parse_number_list(vb.value());
-      } catch (const svg::SvgSyntaxError& e) {
-        src_.fail(at + e.offset, std::string("viewBox: ") + e.what());
-      }
-      if (v.size() != 4 || !(v[2] > 0) || !(v[3] > 0)) src_.fail(at, "viewBox must be 4 numbers: min-x min-y width height (width, height > 0)");
-      x0 = v[0], y0 = v[1], vw = v[2], vh = v[3];
+    if (const std::optional<svg::ViewBox> vb = svg::view_box(src_, root)) {
+      x0 = vb->x, y0 = vb->y, vw = vb->width, vh = vb->height;
     } else {
       if (!wm || !hm) src_.fail(el, "the <svg> has no viewBox and no width and height: give viewBox=\"0 0 W H\" (or width/height with units)");
       const double px = *svg_unit_metres("px");
@@ -311,28 +205,11 @@ private:
 
   Style inherit(const pugi::xml_node& n, const Style& parent) const {
     Style s = parent;
-    if (const pugi::xml_attribute t = n.attribute("transform")) {
-      const std::size_t at = src_.attribute_offset(src_.element_offset(n), "transform");
-      try {
-        s.ctm = parent.ctm * svg::parse_transform(t.value());
-      } catch (const svg::SvgSyntaxError& e) {
-        src_.fail(at + e.offset, std::string("transform: ") + e.what());
-      }
-    }
-    if (auto p = property(src_, n, "fill")) s.fill = *p;
-    if (auto p = property(src_, n, "fill-rule")) {
-      if (p->value != "evenodd" && p->value != "nonzero" && p->value != "inherit")
-        src_.fail(p->offset, "fill-rule '" + clip_for_message(p->value, 40) + "': expected nonzero or evenodd");
-      if (p->value != "inherit") s.evenodd = p->value == "evenodd";
-    }
-    if (auto p = property(src_, n, "stroke")) s.stroke = *p;
-    if (auto p = property(src_, n, "stroke-width")) {
-      std::string_view v = trim(p->value);
-      if (v.size() > 2 && v.substr(v.size() - 2) == "px") v.remove_suffix(2);
-      const auto w = parse_double(v);
-      if (!w || *w < 0) src_.fail(p->offset, "stroke-width '" + clip_for_message(p->value, 40) + "' must be a non-negative number (user units)");
-      s.stroke_width = *w;
-    }
+    s.ctm = svg::element_transform(src_, n, parent.ctm);
+    if (auto p = svg::property(src_, n, "fill")) s.fill = *p;
+    if (auto p = svg::property(src_, n, "fill-rule")) s.evenodd = svg::fill_rule_evenodd(src_, *p, parent.evenodd);
+    if (auto p = svg::property(src_, n, "stroke")) s.stroke = *p;
+    if (auto p = svg::property(src_, n, "stroke-width")) s.stroke_width = svg::user_length(src_, *p, "stroke-width");
     if (const pugi::xml_attribute g = n.attribute("data-glass"))
       s.glass = Prop{g.value(), src_.attribute_offset(src_.element_offset(n), "data-glass")};
     return s;
@@ -341,12 +218,11 @@ private:
   void walk(const pugi::xml_node& parent, const Style& parent_style) {
     for (const pugi::xml_node& n : parent.children()) {
       if (n.type() != pugi::node_element) continue;
-      const std::string_view name = local_name(n);
-      if (auto d = property(src_, n, "display"); d && d->value == "none") continue;
+      const std::string_view name = svg::local_name(n);
+      if (auto d = svg::property(src_, n, "display"); d && d->value == "none") continue;
       if (name == "g" || name == "svg" || name == "a" || name == "switch") {
         walk(n, inherit(n, parent_style));
-      } else if (name == "path" || name == "rect" || name == "circle" || name == "ellipse" || name == "polygon" ||
-                 name == "polyline") {
+      } else if (svg::is_shape(name) && name != "line") {  // a line has no area: no glass
         shape(n, name, inherit(n, parent_style));
       } else if (name == "use") {
         src_.fail(src_.element_offset(n), "<use> is not supported: unlink the clone (Inkscape: Edit > Clone > Unlink Clone)");
@@ -361,63 +237,14 @@ private:
     Shape s;
     s.offset = el;
     s.evenodd = st.evenodd;
-    std::vector<svg::Subpath> subs;
-    const auto flatten = [&](const std::string& d, std::size_t at, bool precise_offsets) {
-      try {
-        return svg::flatten_path(d, st.ctm, tolerance_);
-      } catch (const svg::SvgSyntaxError& e) {
-        src_.fail(precise_offsets ? at + e.offset : at, std::string(name == "path" ? "path data: " : "") + e.what());
-      }
-    };
-    char buf[1024];
-    if (name == "path") {
-      const pugi::xml_attribute d = n.attribute("d");
-      const std::size_t at = src_.attribute_offset(el, "d");
-      if (!d) src_.fail(el, "<path> without d");
-      subs = flatten(d.value(), at, true);
+    const std::vector<svg::Subpath> subs = svg::shape_subpaths(src_, n, name, st.ctm, tolerance_);
+    if (subs.empty() && (name == "rect" || name == "circle" || name == "ellipse")) return;  // zero size: no glass
+    if (name == "path")
       for (const svg::Subpath& sp : subs)
         if (!sp.closed)
-          src_.fail(at + sp.offset, "path data: the subpath is not closed (end it with Z, or give the shape fill=\"none\")");
-    } else if (name == "rect") {
-      const double x = number_attr(n, "x", 0, false), y = number_attr(n, "y", 0, false);
-      const double w = number_attr(n, "width", 0, true), h = number_attr(n, "height", 0, true);
-      double rx = number_attr(n, "rx", -1, false), ry = number_attr(n, "ry", -1, false);
-      if (rx < 0) rx = ry;
-      if (ry < 0) ry = rx;
-      rx = std::clamp(rx, 0.0, w / 2), ry = std::clamp(ry, 0.0, h / 2);
-      if (w == 0 || h == 0) return;
-      if (rx > 0 && ry > 0)
-        std::snprintf(buf, sizeof buf, "M%.17g %.17g H%.17g A%.17g %.17g 0 0 1 %.17g %.17g V%.17g A%.17g %.17g 0 0 1 %.17g %.17g "
-                      "H%.17g A%.17g %.17g 0 0 1 %.17g %.17g V%.17g A%.17g %.17g 0 0 1 %.17g %.17g Z",
-                      x + rx, y, x + w - rx, rx, ry, x + w, y + ry, y + h - ry, rx, ry, x + w - rx, y + h, x + rx, rx, ry, x,
-                      y + h - ry, y + ry, rx, ry, x + rx, y);
-      else
-        std::snprintf(buf, sizeof buf, "M%.17g %.17g H%.17g V%.17g H%.17g Z", x, y, x + w, y + h, x);
-      subs = flatten(buf, el, false);
-    } else if (name == "circle" || name == "ellipse") {
-      const double cx = number_attr(n, "cx", 0, false), cy = number_attr(n, "cy", 0, false);
-      const double rx = name == "circle" ? number_attr(n, "r", 0, true) : number_attr(n, "rx", 0, true);
-      const double ry = name == "circle" ? rx : number_attr(n, "ry", 0, true);
-      if (rx == 0 || ry == 0) return;
-      std::snprintf(buf, sizeof buf, "M%.17g %.17g A%.17g %.17g 0 0 1 %.17g %.17g A%.17g %.17g 0 0 1 %.17g %.17g Z", cx + rx, cy,
-                    rx, ry, cx - rx, cy, rx, ry, cx + rx, cy);
-      subs = flatten(buf, el, false);
-    } else {  // polygon, polyline (a filled polyline is closed for filling, as SVG renders it)
-      const pugi::xml_attribute p = n.attribute("points");
-      const std::size_t at = src_.attribute_offset(el, "points");
-      std::vector<double> v;
-      try {
-        v = svg::parse_number_list(p.value());
-      } catch (const svg::SvgSyntaxError& e) {
-        src_.fail(at + e.offset, std::string("points: ") + e.what());
-      }
-      if (v.size() % 2 != 0) src_.fail(at, "points must be x,y pairs (has an odd count, " + std::to_string(v.size()) + ")");
-      svg::Subpath sp;
-      sp.closed = true;
-      for (std::size_t i = 0; i + 1 < v.size(); i += 2) sp.points.push_back(st.ctm.apply({v[i], v[i + 1]}));
-      subs.push_back(std::move(sp));
-    }
-    for (svg::Subpath& sp : subs) {
+          src_.fail(src_.attribute_offset(el, "d") + sp.offset,
+                    "path data: the subpath is not closed (end it with Z, or give the shape fill=\"none\")");
+    for (const svg::Subpath& sp : subs) {
       Polygon ring;
       for (glm::dvec2 q : sp.points) {
         if (!(std::abs(q.x) < kMaxExtentM && std::abs(q.y) < kMaxExtentM))
