@@ -6,17 +6,7 @@ set(SVG_OUT ${CMAKE_CURRENT_BINARY_DIR}/svg)
 file(MAKE_DIRECTORY ${SVG_OUT})
 set(svg_window_head "site = \"chartres\"\n[[window]]\nname = \"w\"\ncenter = [0, -5, 8]\nfacing_azimuth = 180\n")
 
-file(GLOB bad_svgs CONFIGURE_DEPENDS ${SVG_DATA}/bad/*.svg)
-foreach(file ${bad_svgs})
-  get_filename_component(name ${file} NAME_WE)
-  file(STRINGS ${file} first LIMIT_COUNT 1)
-  string(REGEX REPLACE "^<!-- expect: (.*) -->$" "\\1" expect "${first}")
-  if(expect STREQUAL first)
-    message(FATAL_ERROR "${file}: the first line must be '<!-- expect: REGEX -->'")
-  endif()
-  file(WRITE ${SVG_OUT}/bad_${name}.toml "${svg_window_head}svg = \"${file}\"\n")
-  vitrail_cli_test(cli_svg_bad_${name} ARGS inspect ${SVG_OUT}/bad_${name}.toml RC 2 STDERR "${expect}")
-endforeach()
+vitrail_bad_svg_tests(cli_svg ${SVG_DATA}/bad ${SVG_OUT} "${svg_window_head}" svg)
 
 # Export a generated grid and a drawn lancet, then load what was written as svg windows.
 vitrail_cli_test(cli_svg_export_grid ARGS window export ${PROJECT_SOURCE_DIR}/tests/scenes/no_building.toml south --out ${SVG_OUT}/exported.svg
