@@ -49,6 +49,7 @@ void run(const SceneChoice& choice) {
                   w.layout.c_str(), w.facing_azimuth_deg, w.tilt_deg, w.panes.size(), w.came_width_mm);
     out << line;
     if (w.design) print_design(out, *w.design);
+    if (w.paint) out << "    paint " << w.paint->file().filename().string() << ": " << w.paint->summary() << "\n";
   }
   std::map<std::string, int> glasses;
   for (const Pane& p : s.panes) ++glasses[p.glass];

@@ -46,6 +46,7 @@ add_library(vitrail_core STATIC
   window_visibility.cpp
   svg_design.cpp
   svg_document.cpp
+  svg_paint.cpp
   glass_colour.cpp
   svg_export.cpp
   svg_path.cpp

@@ -46,6 +46,10 @@ double stain_transmittance(double nm) {
   return std::exp(-g.flash->alpha_per_mm.at(nm) * g.flash->thickness_mm * kStainDepthScale);
 }
 
+PaintSample paint_of_colour(double r, double g, double b) {
+  return {1 - std::max({r, g, b}), std::clamp((std::min(r, g) - b) / std::max({r, g, 1e-6}), 0.0, 1.0)};
+}
+
 namespace {
 
 std::uint32_t pack(double c, double s) {
@@ -195,16 +199,22 @@ void check_paint_png(const std::filesystem::path& path, const std::string& where
 }
 
 PaintSource::PaintSource(std::filesystem::path file, glm::dvec2 lo, glm::dvec2 hi, std::string where)
-    : file_(std::move(file)), lo_(lo), hi_(hi), where_(std::move(where)) {
-  check_paint_png(file_, where_);
+    : file_(std::move(file)), summary_("PNG image") {
+  check_paint_png(file_, where);
+  make_ = [path = file_, lo, hi, where = std::move(where)] { return load_paint_png(path, lo, hi, where); };
 }
 
-PaintSource::PaintSource(PaintLayer layer) : file_(layer.file), layer_(std::make_unique<const PaintLayer>(std::move(layer))) {
+PaintSource::PaintSource(std::filesystem::path file, std::function<PaintLayer()> make, std::string summary)
+    : file_(std::move(file)), summary_(std::move(summary)), make_(std::move(make)) {
+  VITRAIL_CHECK(make_);
+}
+
+PaintSource::PaintSource(PaintLayer layer) : file_(layer.file), summary_("in memory"), layer_(std::make_unique<const PaintLayer>(std::move(layer))) {
   std::call_once(once_, [] {});
 }
 
 const PaintLayer& PaintSource::layer() const {
-  std::call_once(once_, [&] { layer_ = std::make_unique<const PaintLayer>(load_paint_png(file_, lo_, hi_, where_)); });
+  std::call_once(once_, [&] { layer_ = std::make_unique<const PaintLayer>(make_()); });
   return *layer_;
 }
 
@@ -238,10 +248,9 @@ PaintLayer load_paint_png(const std::filesystem::path& path, glm::dvec2 lo, glm:
       c[k] = (1 - p[0]) * p[1];
       s[k] = 0;
     } else {
-      const double r = p[0], g = p[1], b = p[2], a = p[3];
-      const double top = std::max({r, g, b});
-      c[k] = (1 - top) * a;
-      s[k] = std::clamp((std::min(r, g) - b) / std::max({r, g, 1e-6}), 0.0, 1.0) * a;
+      const PaintSample paint = paint_of_colour(p[0], p[1], p[2]);
+      c[k] = paint.coverage * p[3];
+      s[k] = paint.stain * p[3];
     }
   }
   PaintLayer L = make_paint_layer(w, h, c, s, lo, hi);

@@ -26,6 +26,7 @@
 // (bilinear within the two nearest levels, linear between them), clamped to [0, levels − 1].
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -78,6 +79,11 @@ struct PaintLayer {
   PaintSample sample(glm::dvec2 uv, double omega) const;
 };
 
+/// The paint that an opaque colour (encoded sRGB, 0..1 per channel) stands for, as the header's comment
+/// says: c = 1 − max(R, G, B), s = (min(R, G) − B)/max(R, G, ε) clamped to [0, 1]; grey y gives c = 1 − y,
+/// s = 0. Alpha, where there is one, multiplies both (the caller's).
+PaintSample paint_of_colour(double r, double g, double b);
+
 /// Builds the layer from per-texel c and s (row 0 the top) with its pyramid. Sizes ≥ 1.
 PaintLayer make_paint_layer(int width, int height, const std::vector<double>& coverage,
                             const std::vector<double>& stain, glm::dvec2 lo, glm::dvec2 hi);
@@ -89,23 +95,30 @@ PaintLayer load_paint_png(const std::filesystem::path& path, glm::dvec2 lo, glm:
 /// and has at most kMaxPaintTexels pixels. Throws the same InputErrors.
 void check_paint_png(const std::filesystem::path& path, const std::string& where);
 
-/// A window's paint layer as the scene names it. The file's header is checked when the scene loads
-/// (check_paint_png); the image is decoded, and its pyramid built, on the first call of layer() — so a
-/// command that draws no glass (sun, occlusion, inspect, the per-pane series) never pays for it (about
-/// 0.13 s of CPU per St. Vitus window). layer() is safe to call from several threads; a decoding error
-/// is an InputError naming the scene's file, line and field, thrown by every call.
+/// A window's paint layer as the scene names it. The file is checked when the scene loads (a PNG's
+/// header: check_paint_png; an SVG drawing is read whole, core/svg_paint.h); the image is decoded (or the
+/// drawing rasterised), and its pyramid built, on the first call of layer() — so a command that draws no
+/// glass (sun, occlusion, inspect, the per-pane series) never pays for it (about 0.13 s of CPU per
+/// St. Vitus window). layer() is safe to call from several threads; a decoding error is an InputError
+/// naming the scene's file, line and field, thrown by every call.
 class PaintSource {
 public:
+  /// A PNG file (load_paint_png over lo..hi).
   PaintSource(std::filesystem::path file, glm::dvec2 lo, glm::dvec2 hi, std::string where);
+  /// A layer that `make` builds on the first call of layer() (an SVG drawing's rasterisation);
+  /// `summary` says what it is for `vitrail inspect`.
+  PaintSource(std::filesystem::path file, std::function<PaintLayer()> make, std::string summary);
   /// A layer already in memory (built with make_paint_layer).
   explicit PaintSource(PaintLayer layer);
   const PaintLayer& layer() const;
   const std::filesystem::path& file() const { return file_; }
+  /// What the layer is, without building it ("PNG image", or an SVG drawing's items and texels).
+  const std::string& summary() const { return summary_; }
 
 private:
   std::filesystem::path file_;
-  glm::dvec2 lo_{0}, hi_{0};
-  std::string where_;
+  std::string summary_;
+  std::function<PaintLayer()> make_;
   mutable std::once_flag once_;
   mutable std::unique_ptr<const PaintLayer> layer_;
 };

@@ -20,6 +20,7 @@
 #include "core/spectrum.h"
 #include "core/glass_colour.h"
 #include "core/svg_design.h"
+#include "core/svg_paint.h"
 #include "core/text.h"
 #include "core/toml_guard.h"
 #include "core/windows.h"
@@ -310,7 +311,7 @@ struct Reader {
   void window(const toml::table& t, Scene& scene) const {
     Window w;
     const std::string layout = string(file, t, "layout").value_or("");
-    std::vector<std::string> keys = {"name", "center", "facing_azimuth", "tilt", "came_width", "layout", "glasses", "glass", "pane", "paint"};
+    std::vector<std::string> keys = {"name", "center", "facing_azimuth", "tilt", "came_width", "layout", "glasses", "glass", "pane", "paint", "paint_resolution_mm"};
     const std::vector<std::string> layouts = {"lancet", "rose", "grid"};
     if (layout == "lancet") keys.insert(keys.end(), {"width", "height", "arch", "rows", "columns"});
     else if (layout == "rose") keys.insert(keys.end(), {"radius", "petals", "rings", "center_radius"});
@@ -427,6 +428,7 @@ struct Reader {
       }
     }
     if (t.contains("paint")) paint(t, w, outlines);
+    else if (t.contains("paint_resolution_mm")) fail(at(t, "paint_resolution_mm"), "paint_resolution_mm without paint = \"file.svg\"");
     std::set<std::string> ids;
     const int window_index = static_cast<int>(scene.windows.size());
     for (std::size_t i = 0; i < outlines.size(); ++i) {
@@ -493,14 +495,20 @@ struct Reader {
     w.design = std::move(info);
   }
 
-  // `paint = "file.png"` (core/paint.h): stretched over an svg window's placed viewBox, else over the
-  // bounding box of the window's panes.
+  // `paint = "file.png"` (core/paint.h) or `paint = "file.svg"` (core/svg_paint.h, its texels
+  // `paint_resolution_mm` on a side, default 1): stretched over an svg window's placed viewBox, else over
+  // the bounding box of the window's panes.
   void paint(const toml::table& t, Window& w, const std::vector<std::pair<std::string, Polygon>>& outlines) const {
     const std::string text = required_string(file, t, "paint", "[[window]] '" + w.name + "'");
     const std::string where = location(file, at(t, "paint")) + ": paint = \"" + clip_for_message(text) + "\":";
     std::string ext = std::filesystem::path(text).extension().string();
     for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    if (ext != ".png") throw InputError(where + " a paint layer must be a PNG image (greyscale or RGBA; docs/model.md \"Painted detail\")");
+    if (ext != ".png" && ext != ".svg")
+      throw InputError(where + " a paint layer must be a PNG image (greyscale or RGBA) or an SVG drawing (docs/scenes.md \"Paint layers\")");
+    const std::optional<double> resolution_mm = number(file, t, "paint_resolution_mm");
+    if (resolution_mm && ext != ".svg") fail(at(t, "paint_resolution_mm"), "paint_resolution_mm applies to an SVG paint layer (a PNG's pixels are its texels)");
+    if (resolution_mm && !(*resolution_mm >= 0.1 && *resolution_mm <= 100))
+      fail(at(t, "paint_resolution_mm"), "paint_resolution_mm must be in [0.1, 100] mm");
     glm::dvec2 lo{1e300}, hi{-1e300};
     if (w.design && w.design->width_m > 0 && w.design->height_m > 0) {
       lo = {-w.design->width_m / 2, -w.design->height_m / 2};
@@ -513,7 +521,13 @@ struct Reader {
         }
     }
     if (!(hi.x > lo.x && hi.y > lo.y)) throw InputError(where + " the window has no extent to paint");
-    w.paint = std::make_shared<const PaintSource>(dir / text, lo, hi, where);
+    if (ext == ".png") {
+      w.paint = std::make_shared<const PaintSource>(dir / text, lo, hi, where);
+    } else {
+      // Read (and its errors reported) now; rasterised when a renderer first asks for the layer.
+      auto drawing = std::make_shared<const SvgPaintDrawing>(load_svg_paint(dir / text, lo, hi, resolution_mm.value_or(1.0) / 1000, where));
+      w.paint = std::make_shared<const PaintSource>(dir / text, [drawing] { return rasterise_svg_paint(*drawing); }, svg_paint_summary(*drawing));
+    }
   }
 
   void check_polygon(const toml::source_region& where, const std::string& id, const Polygon& p) const {

@@ -216,11 +216,8 @@ private:
   }
 
   void walk(const pugi::xml_node& parent, const Style& parent_style) {
-    for (const pugi::xml_node& n : parent.children()) {
-      if (n.type() != pugi::node_element) continue;
-      const std::string_view name = svg::local_name(n);
-      if (auto d = svg::property(src_, n, "display"); d && d->value == "none") continue;
-      if (name == "g" || name == "svg" || name == "a" || name == "switch") {
+    svg::each_displayed_child(src_, parent, [&](const pugi::xml_node& n, std::string_view name) {
+      if (svg::is_container(name)) {
         walk(n, inherit(n, parent_style));
       } else if (svg::is_shape(name) && name != "line") {  // a line has no area: no glass
         shape(n, name, inherit(n, parent_style));
@@ -228,7 +225,7 @@ private:
         src_.fail(src_.element_offset(n), "<use> is not supported: unlink the clone (Inkscape: Edit > Clone > Unlink Clone)");
       }
       // Everything else (defs, title, text, images, gradients, metadata, editor elements) holds no glass.
-    }
+    });
   }
 
   void shape(const pugi::xml_node& n, std::string_view name, const Style& st) {

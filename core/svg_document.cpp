@@ -143,6 +143,8 @@ Affine element_transform(const Source& src, const pugi::xml_node& n, const Affin
   }
 }
 
+bool is_container(std::string_view name) { return name == "g" || name == "svg" || name == "a" || name == "switch"; }
+
 bool is_shape(std::string_view name) {
   return name == "path" || name == "rect" || name == "circle" || name == "ellipse" || name == "polygon" || name == "polyline" ||
          name == "line";

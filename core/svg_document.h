@@ -68,6 +68,20 @@ std::optional<ViewBox> view_box(const Source& src, const pugi::xml_node& root);
 /// InputError.
 Affine element_transform(const Source& src, const pugi::xml_node& n, const Affine& parent);
 
+/// Whether an element's children are drawn (g, svg, a, switch).
+bool is_container(std::string_view name);
+
+/// Calls f(child, its local name) for each element child of `parent` that is displayed (display: none is
+/// skipped, with its subtree).
+template <class F>
+void each_displayed_child(const Source& src, const pugi::xml_node& parent, F&& f) {
+  for (const pugi::xml_node& n : parent.children()) {
+    if (n.type() != pugi::node_element) continue;
+    if (auto d = property(src, n, "display"); d && d->value == "none") continue;
+    f(n, local_name(n));
+  }
+}
+
 /// Whether shape_subpaths() reads an element of this (local) name.
 bool is_shape(std::string_view name);
 

@@ -32,6 +32,7 @@ add_executable(test_core
   core/test_sky_light.cpp
   core/test_epw.cpp
   core/test_svg_design.cpp
+  core/test_svg_paint.cpp
   core/test_toml_guard.cpp
   core/test_csv.cpp
   core/test_default_view.cpp

@@ -59,6 +59,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/render.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/gui.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/interior.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/svg.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/paint.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sky.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/reliability.cmake)
 # `timelapse --force`: refusal without it, replacement with it, the old folder intact after a killed or

@@ -200,8 +200,10 @@ TEST(Paint, BadPaintFilesNameTheSceneLineFieldAndPath) {
   const std::string garbage = scene_error("paint = \"bad.png\"", "bad.png", "this is not a png");
   EXPECT_NE(garbage.find("s.toml:11:"), std::string::npos) << garbage;
   EXPECT_NE(garbage.find("not a PNG"), std::string::npos) << garbage;
-  const std::string svg = scene_error("paint = \"p.svg\"", "p.svg", "<svg/>");
-  EXPECT_NE(svg.find("must be a PNG"), std::string::npos) << svg;
+  const std::string svg = scene_error("paint = \"p.svg\"", "p.svg", "<svg/>");  // read as a drawing (core/svg_paint.h)
+  EXPECT_NE(svg.find("p.svg:1:2: the paint drawing's <svg> has no viewBox"), std::string::npos) << svg;
+  const std::string tiff = scene_error("paint = \"p.tif\"", "p.tif", "II*");
+  EXPECT_NE(tiff.find("must be a PNG image (greyscale or RGBA) or an SVG drawing"), std::string::npos) << tiff;
   const std::string type = scene_error("paint = 3", "", "");
   EXPECT_NE(type.find("'paint' must be a string"), std::string::npos) << type;
 }
