@@ -1,6 +1,8 @@
 // Loading SVG window designs (core/svg_design.h): a synthetic rose of about 5 000 pieces (docs/issue 12:
 // "a 5 000-piece rose loads in ≤ 1 s"), and load time against piece count. Reported in
-// docs/performance.md ("SVG designs"); `--accuracy` is not used here.
+// docs/performance.md ("SVG designs"); `--accuracy` is not used here. And an SVG paint layer
+// (core/svg_paint.h): 1 000 trace lines and 40 matt washes over a 2 m × 6 m light at 1 mm texels
+// (docs/performance.md "Appearance: painted detail").
 //
 // The rose: `rings` rings of `sectors` annular sectors drawn as paths with arcs (a 10 m rose), and in
 // every fourth sector a circle painted over the ring's middle, so that the import clips (painter's
@@ -12,7 +14,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include "core/paint.h"
 #include "core/svg_design.h"
+#include "core/svg_paint.h"
 #include "tests/bench/bench_main.h"
 
 namespace {
@@ -60,6 +64,52 @@ void BM_LoadRose(benchmark::State& state) {
 }
 // 5, 15 and 30 rings: ~190, ~1 200, ~5 000 pieces.
 BENCHMARK(BM_LoadRose)->Arg(5)->Arg(15)->Arg(30)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
+// A grisaille drawing in mm over 2000 × 6000: `strokes` trace lines (cubic curves, 1-4 mm wide, round
+// caps and joins, black) and 40 grey matt washes (ellipses), from a fixed linear congruential sequence.
+std::string paint_svg(int strokes) {
+  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 2000 6000\">\n";
+  unsigned state = 12345;
+  const auto next = [&](double lo, double hi) {
+    state = state * 1664525u + 1013904223u;
+    return lo + (hi - lo) * (state >> 8) / double(1u << 24);
+  };
+  char buf[512];
+  for (int k = 0; k < 40; ++k) {
+    std::snprintf(buf, sizeof buf, "<ellipse cx=\"%.1f\" cy=\"%.1f\" rx=\"%.1f\" ry=\"%.1f\" fill=\"#b0b0b0\" fill-opacity=\"0.6\"/>\n",
+                  next(0, 2000), next(0, 6000), next(50, 300), next(50, 300));
+    s += buf;
+  }
+  for (int k = 0; k < strokes; ++k) {
+    const double x = next(0, 2000), y = next(0, 6000);
+    std::snprintf(buf, sizeof buf, "<path d=\"M%.1f %.1f c%.1f %.1f %.1f %.1f %.1f %.1f\" fill=\"none\" stroke=\"black\" stroke-width=\"%.2f\" "
+                  "stroke-linecap=\"round\" stroke-linejoin=\"round\"/>\n",
+                  x, y, next(-80, 80), next(-80, 80), next(-80, 80), next(-80, 80), next(-150, 150), next(-150, 150), next(1, 4));
+    s += buf;
+  }
+  return s + "</svg>\n";
+}
+
+// Arg 0: read and flatten only (the scene's load); 1: read and rasterise with the pyramid (the first
+// frame that draws the window); 2: the pyramid alone (make_paint_layer of the same size).
+void BM_SvgPaint(benchmark::State& state) {
+  const std::string text = paint_svg(1000);
+  const glm::dvec2 lo{-1, -3}, hi{1, 3};
+  const int what = static_cast<int>(state.range(0));
+  const std::vector<double> zeros(what == 2 ? 2000u * 6000u : 0u, 0.0);
+  double mean = 0;
+  for (auto _ : state) {
+    if (what == 2) {
+      mean = vitrail::make_paint_layer(2000, 6000, zeros, zeros, lo, hi).mean_coverage;
+    } else {
+      const vitrail::SvgPaintDrawing d = vitrail::parse_svg_paint(text, "paint.svg", lo, hi, 0.001);
+      if (what == 1) mean = vitrail::rasterise_svg_paint(d).mean_coverage;
+    }
+    benchmark::DoNotOptimize(mean);
+  }
+  state.counters["mean_c"] = mean;
+}
+BENCHMARK(BM_SvgPaint)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace
 
