@@ -17,7 +17,8 @@
 // inside the building as an SVG design is: column 0 at u = hi.x (the viewer's left), row 0 at v = hi.y.
 // The image is drawn as the paint looks on a light table: grey level y ∈ [0, 1] gives c = 1 − y; in a
 // colour image the stain is the yellowness s = (min(R, G) − B)/max(R, G, ε) and c = 1 − max(R, G, B);
-// alpha (if any) multiplies both (transparent: no paint).
+// alpha (if any) multiplies both (transparent: no paint). `paint = "file.svg"` is a drawing of the same
+// paint rasterised to such texels (core/svg_paint.h).
 //
 // Sampling. A pyramid of levels (each half the size of the one above) is built in the neutral
 // transmittance domain (a 2×2 block's coverage is −log10 of the mean of 10^(−c kTraceDensity) over it)

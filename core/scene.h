@@ -58,7 +58,8 @@ struct Window {
   WindowFrame frame;
   std::vector<int> panes;  ///< indices into Scene::panes
   std::optional<WindowDesign> design;  ///< svg windows only
-  /// The painted detail (`paint = "file.png"`, core/paint.h), shared by copies of the scene; none: unpainted.
+  /// The painted detail (`paint = "file.png"` or `"file.svg"`, core/paint.h, core/svg_paint.h), shared by
+  /// copies of the scene; none: unpainted.
   std::shared_ptr<const PaintSource> paint;
 };
 
