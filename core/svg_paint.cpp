@@ -154,6 +154,8 @@ private:
           src_.fail(el, "a point lies " + fixed(std::max(std::abs(q.x), std::abs(q.y)), 0) + " m from the paint layer: outside any window");
     const double stretch = std::sqrt(std::abs(st.ctm.det()));
     const double half_width_m = st.stroke_width * stretch / 2;
+    if (stroke && !(half_width_m < kMaxExtentM))
+      src_.fail(el, "the stroke is wider than any window (its stroke-width through the transforms is 10 km or more)");
     if (fill) {
       SvgPaintItem it;
       it.subpaths = subs;
@@ -183,7 +185,10 @@ private:
 // to its right; a prefix sum along the row is then the winding-weighted area of each cell.
 class Accumulator {
 public:
-  Accumulator(int w, int h) : w_(w), h_(h), stride_(static_cast<std::size_t>(w) + 2), a_(stride_ * static_cast<std::size_t>(h), 0.0) {}
+  // `buffer` is reused from shape to shape (cleared here over w × h).
+  Accumulator(int w, int h, std::vector<double>& buffer) : w_(w), h_(h), stride_(static_cast<std::size_t>(w) + 2), a_(buffer) {
+    a_.assign(stride_ * static_cast<std::size_t>(h), 0.0);
+  }
 
   // p0, p1 in cell units, within [0, w] × [0, h].
   void line(glm::dvec2 p0, glm::dvec2 p1) {
@@ -243,7 +248,7 @@ public:
 private:
   int w_, h_;
   std::size_t stride_;
-  std::vector<double> a_;
+  std::vector<double>& a_;
 };
 
 cl::Path to_path(const std::vector<glm::dvec2>& points, double k) {
@@ -344,6 +349,7 @@ PaintLayer rasterise_svg_paint(const SvgPaintDrawing& d) {
   const cl::Path layer{{0, 0}, {xmax, 0}, {xmax, ymax}, {0, ymax}};
   // Integer units → texels (the texels are size / (width, height), not exactly texel_m).
   const glm::dvec2 to_texel{d.width / static_cast<double>(xmax), d.height / static_cast<double>(ymax)};
+  std::vector<double> buffer;
   for (const SvgPaintItem& it : d.items) {
     const cl::Paths paths = region(it, k, layer);
     if (paths.empty()) continue;
@@ -355,7 +361,7 @@ PaintLayer rasterise_svg_paint(const SvgPaintDrawing& d) {
     const int y0 = std::clamp(static_cast<int>(std::floor(static_cast<double>(top) * to_texel.y)), 0, d.height - 1);
     const int x1 = std::clamp(static_cast<int>(std::ceil(static_cast<double>(right) * to_texel.x)), x0 + 1, d.width);
     const int y1 = std::clamp(static_cast<int>(std::ceil(static_cast<double>(bottom) * to_texel.y)), y0 + 1, d.height);
-    Accumulator acc(x1 - x0, y1 - y0);
+    Accumulator acc(x1 - x0, y1 - y0, buffer);
     for (const cl::Path& p : paths)
       for (std::size_t i = 0; i < p.size(); ++i) {
         const cl::IntPoint& a = p[i];

@@ -197,6 +197,8 @@ TEST(SvgPaint, BrokenDrawingsNameFileLineAndColumn) {
       {head + "<rect width=\"-1\" height=\"10\"/></svg>", "bad.svg:2:14: width must not be negative"},
       {head + "<polyline points=\"1 2 3\" stroke=\"black\"/></svg>", "bad.svg:2:19: points must be x,y pairs"},
       {head + "<rect width=\"10\" height=\"10\" transform=\"rotate(\"/></svg>", "bad.svg:2:"},
+      {head + "<line x2=\"10\" stroke=\"black\" stroke-width=\"1e300\"/></svg>", "bad.svg:2:2: the stroke is wider than any window"},
+      {head + "<path d=\"M0 0 L1e300 0 1e300 1e300 Z\"/></svg>", "bad.svg:2:2: a point lies "},
   };
   for (const auto& [text, expect] : cases) {
     const std::string e = error_of(text);

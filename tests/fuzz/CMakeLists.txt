@@ -74,5 +74,7 @@ vitrail_fuzzer(NAME fuzz_gui_script SOURCES fuzz_gui_script.cpp LIBS vitrail_fuz
                CORPUS corpus/gui_script ${tests}/data/gui)
 vitrail_fuzzer(NAME fuzz_svg SOURCES fuzz_svg.cpp LIBS vitrail_core MAX_LEN 16384 DICT dict/svg.dict
                CORPUS corpus/svg ${tests}/data/svg ${tests}/data/svg/bad)
+vitrail_fuzzer(NAME fuzz_svg_paint SOURCES fuzz_svg_paint.cpp LIBS vitrail_core MAX_LEN 16384 DICT dict/svg.dict
+               CORPUS corpus/svg_paint ${tests}/data/paint ${tests}/data/paint/bad)
 vitrail_fuzzer(NAME fuzz_year_shard SOURCES fuzz_year_shard.cpp LIBS vitrail_fuzz_year MAX_LEN 65536 DICT dict/year_shard.dict
                CORPUS corpus/year_shard)
