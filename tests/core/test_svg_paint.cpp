@@ -186,7 +186,7 @@ TEST(SvgPaint, BrokenDrawingsNameFileLineAndColumn) {
   const std::pair<std::string, std::string> cases[] = {
       {head + "<rect width=\"10\" height=\"10\">\n</svg>", "bad.svg:3:3: XML: "},
       {"<svg>\n<rect width=\"10\" height=\"10\"/></svg>", "bad.svg:1:2: the paint drawing's <svg> has no viewBox"},
-      {head + "<path d=\"M 10 10 L 20 Q\" stroke=\"black\"/></svg>", "bad.svg:2:"},
+      {head + "<path d=\"M 10 10 L 20 Q\" stroke=\"black\"/></svg>", "bad.svg:2:23: path data: expected a lineto y at 'Q'"},
       {head + "<rect width=\"10\" height=\"10\" fill=\"blurple\"/></svg>", "bad.svg:2:36: fill 'blurple' is not a colour"},
       {head + "<line x2=\"10\" stroke=\"url(#g)\"/></svg>", "bad.svg:2:23: stroke 'url(#g)' is not a colour"},
       {head + "<rect width=\"10\" height=\"10\" opacity=\"half\"/></svg>", "bad.svg:2:39: opacity 'half' must be a number"},
@@ -196,7 +196,7 @@ TEST(SvgPaint, BrokenDrawingsNameFileLineAndColumn) {
       {head + "<rect width=\"10\" height=\"10\" clip-path=\"url(#c)\"/></svg>", "bad.svg:2:41: clip-path is not painted"},
       {head + "<rect width=\"-1\" height=\"10\"/></svg>", "bad.svg:2:14: width must not be negative"},
       {head + "<polyline points=\"1 2 3\" stroke=\"black\"/></svg>", "bad.svg:2:19: points must be x,y pairs"},
-      {head + "<rect width=\"10\" height=\"10\" transform=\"rotate(\"/></svg>", "bad.svg:2:"},
+      {head + "<rect width=\"10\" height=\"10\" transform=\"rotate(\"/></svg>", "bad.svg:2:41: transform: unclosed"},
       {head + "<line x2=\"10\" stroke=\"black\" stroke-width=\"1e300\"/></svg>", "bad.svg:2:2: the stroke is wider than any window"},
       {head + "<path d=\"M0 0 L1e300 0 1e300 1e300 Z\"/></svg>", "bad.svg:2:2: a point lies "},
   };
