@@ -80,18 +80,24 @@ std::vector<std::uint8_t> show(const Framebuffer& frame, int w, int h, Draw draw
   return shown;
 }
 
-TEST_F(DisplayPass, ShowsWhatThePngWriterWritesWithinOneStep) {
-  const double ev100 = 11.3;
-  const double l_max = saturation_luminance(ev100);
-  const std::vector<Rgb> colours = test_colours(l_max);
-  const int w = 128, h = static_cast<int>((colours.size() + w - 1) / w);
-  // The frame holds radiance (W m⁻² sr⁻¹), as the renderer's does: photometric / 683.
+// RGBA float texels of a w × h frame holding the colours as radiance (W m⁻² sr⁻¹), as the renderer's
+// frame does: photometric / 683; the rest 0.
+std::vector<float> radiance_texels(const std::vector<Rgb>& colours, int w, int h) {
   std::vector<float> texels(4 * static_cast<std::size_t>(w * h), 0.0f);
   for (std::size_t i = 0; i < colours.size(); ++i) {
     texels[4 * i] = static_cast<float>(colours[i].r / kMaxLuminousEfficacy);
     texels[4 * i + 1] = static_cast<float>(colours[i].g / kMaxLuminousEfficacy);
     texels[4 * i + 2] = static_cast<float>(colours[i].b / kMaxLuminousEfficacy);
   }
+  return texels;
+}
+
+TEST_F(DisplayPass, ShowsWhatThePngWriterWritesWithinOneStep) {
+  const double ev100 = 11.3;
+  const double l_max = saturation_luminance(ev100);
+  const std::vector<Rgb> colours = test_colours(l_max);
+  const int w = 128, h = static_cast<int>((colours.size() + w - 1) / w);
+  const std::vector<float> texels = radiance_texels(colours, w, h);
   const Framebuffer frame(w, h);
   glTextureSubImage2D(frame.color_texture(), 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, texels.data());
 
@@ -126,12 +132,7 @@ TEST_F(DisplayPass, AdaptedShowsWhatThePngWriterWritesWithinOneStep) {
   for (const Rgb& c : test_colours(l_max))
     if (std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b)) colours.push_back(c);
   const int w = 128, h = static_cast<int>((colours.size() + w - 1) / w);
-  std::vector<float> texels(4 * static_cast<std::size_t>(w * h), 0.0f);
-  for (std::size_t i = 0; i < colours.size(); ++i) {
-    texels[4 * i] = static_cast<float>(colours[i].r / kMaxLuminousEfficacy);
-    texels[4 * i + 1] = static_cast<float>(colours[i].g / kMaxLuminousEfficacy);
-    texels[4 * i + 2] = static_cast<float>(colours[i].b / kMaxLuminousEfficacy);
-  }
+  const std::vector<float> texels = radiance_texels(colours, w, h);
   const Framebuffer frame(w, h);
   glTextureSubImage2D(frame.color_texture(), 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, texels.data());
   const std::vector<std::uint8_t> shown = show(frame, w, h, [&](const Display& d) { d.draw(frame, {0, 0, w, h}, ev100, a); });
