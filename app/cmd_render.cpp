@@ -90,9 +90,11 @@ void run(const RenderOptions& o) {
     renderer_name = context.renderer_string();
   }
   FrameImage image = frame_image(rendered);
-  // The eye adapts to the room it stands in: only a frame that shows the interior (the GPU's; the CPU
+  // The eye adapts to the stone it looks at: only a frame that shows the interior (the GPU's; the CPU
   // reference draws the windows alone) is adapted.
-  if (!o.cpu) image.adaptation = frame_adaptation(frame.lighting.interior, adaptation);
+  if (!o.cpu && scene.interior)
+    image.adaptation = frame_adaptation(frame.lighting.interior,
+                                        stone_white(image.rgb, image.surface, scene.interior->mean_reflectance), adaptation);
   const SolarPosition& sun = frame.sun;
   image.metadata = {{"vitrail:version", kVersion},
                     {"vitrail:scene", scene.file.string()},

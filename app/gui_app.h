@@ -119,6 +119,7 @@ private:
   std::string sky_text_ = "clear", weather_path_, sky_error_;
   ExposureSetting exposure_;
   AdaptationMode adaptation_ = AdaptationMode::room;
+  Adaptation adapt_;  // the shown frame's (render_frame: from its stone in view)
   bool false_color_ = false;             // the viewport in false colour, with a legend (core/false_color.h)
   Haze haze_;                            // the light shafts (the haze slider, `haze`); off: no shaft pass
   // `plan on` (the plan/false-colour toggle): the camera and false-colour setting it replaced, restored by `plan off`.

@@ -171,7 +171,9 @@ FramesDone frames_pass(const FramesJob& job) {
     const Instant t = job.instants[i];
     const Frame frame = job.pipeline.at(t);
     auto image = std::make_shared<FrameImage>(image_of(frame));
-    image->adaptation = frame_adaptation(frame.lighting.interior, job.adaptation);
+    if (scene.interior)
+      image->adaptation = frame_adaptation(frame.lighting.interior,
+                                           stone_white(image->rgb, image->surface, scene.interior->mean_reflectance), job.adaptation);
     image->metadata = {{"vitrail:version", kVersion}, {"vitrail:utc", format_iso8601(t, Zone::utc())},
                        {"vitrail:zone", scene.site.zone}, {"vitrail:local", format_iso8601(t, zone)},
                        {"vitrail:latitude", fixed(scene.site.observer.latitude_deg, 6)},

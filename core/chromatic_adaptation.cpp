@@ -7,6 +7,7 @@
 #include <glm/matrix.hpp>
 
 #include "core/error.h"
+#include "core/interior_geometry.h"
 #include "core/pane_lighting.h"
 
 namespace vitrail {
@@ -62,9 +63,35 @@ AdaptationMode parse_adaptation(std::string_view text) {
   throw InputError("--adaptation '" + std::string(text) + "': expected room or none");
 }
 
-Adaptation frame_adaptation(const std::optional<InteriorLighting>& interior, AdaptationMode mode) {
-  if (mode == AdaptationMode::none || !interior) return {};
-  return adaptation_to_d65(interior->transmitted_flux, adaptation_degree(interior->mean_luminance_cd_m2));
+std::optional<Xyz> stone_white(std::span<const float> rgb, std::span<const std::int32_t> surface,
+                               const std::array<double, 3>& mean_reflectance) {
+  VITRAIL_CHECK_OP(rgb.size(), ==, 3 * surface.size());
+  // The log-average per X, Y, Z (the exposure key's, core/exposure.h): a bright pool on a small part of
+  // the stone in view weighs as its area, not as its brightness.
+  double lx = 0, ly = 0, lz = 0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < surface.size(); ++k) {
+    if (surface[k] != kStoneSurface && surface[k] != kFloorSurface) continue;
+    const Xyz p = linear_srgb_to_xyz({rgb[3 * k], rgb[3 * k + 1], rgb[3 * k + 2]});
+    if (!(p.x > 0 && p.y > 0 && p.z > 0) || !std::isfinite(p.x + p.y + p.z)) continue;  // unlit stone has no colour
+    lx += std::log(p.x);
+    ly += std::log(p.y);
+    lz += std::log(p.z);
+    ++n;
+  }
+  if (n == 0) return std::nullopt;
+  const double inv = 1.0 / static_cast<double>(n);
+  const Xyz c{std::exp(lx * inv), std::exp(ly * inv), std::exp(lz * inv)};
+  const Xyz w{mean_reflectance[0] > 0 ? c.x / mean_reflectance[0] : 0.0, mean_reflectance[1] > 0 ? c.y / mean_reflectance[1] : 0.0,
+              mean_reflectance[2] > 0 ? c.z / mean_reflectance[2] : 0.0};
+  if (!(w.y > 0) || !std::isfinite(w.x + w.y + w.z)) return std::nullopt;
+  return w;
+}
+
+Adaptation frame_adaptation(const std::optional<InteriorLighting>& interior, const std::optional<Xyz>& in_view,
+                            AdaptationMode mode) {
+  if (mode == AdaptationMode::none || !interior || !(interior->transmitted_flux.y > 0)) return {};
+  return adaptation_to_d65(in_view ? *in_view : interior->transmitted_flux, adaptation_degree(interior->mean_luminance_cd_m2));
 }
 
 }  // namespace vitrail

@@ -11,18 +11,28 @@
 // von Kries step of CIECAM02 (CIE 159:2004; Moroney et al. 2002, "The CIECAM02 color appearance
 // model"): in the CAT02 cone space, each channel is scaled by
 //     g_c = D · (Y_w / Y_d) · (c_d / c_w) + (1 − D),
-// w the adapting white (the colour of the light entering the room: InteriorLighting::transmitted_flux,
-// the sum over all the glass of beam and sky), d D65 (sRGB's white), and the degree of adaptation
+// w the adapting white, d D65 (sRGB's white), and the degree of adaptation
 //     D = F · (1 − (1/3.6) · exp((−L_A − 42) / 92)),  F = 1 (an average surround), L_A the adapting
 // luminance: the room's mean luminance (InteriorLighting::mean_luminance_cd_m2). D is 0.80 at 0 cd/m²,
 // 0.83 at 10 and 0.89 at 100: the eye never adapts fully, so a room lit through blue glass still looks
 // a little blue. The adapting white's own luminance is kept (D = 1 maps it to the grey of its Y).
 //
+// The adapting white is the light on the stone in view: the log-average of the frame's lit stone and
+// floor pixels per X, Y, Z (so a small bright pool weighs as its area: at 20:30 on 21 June a mean was
+// ruled by the low sun's yellow pool and turned the rest of the frame blue), divided per channel by the
+// interior's mean reflectance (so a warm limestone stays warm) — the
+// "grey world" of a photographer who white-balances on the stone. The eye adapts to what it looks at:
+// the room's light as a whole (InteriorLighting::transmitted_flux, the sum over all the glass of beam
+// and sky) is the fallback when no stone is in view, but it misjudges the corner one looks into: at
+// dawn St. Vitus's light is purple overall while the stone beside its pale north lancet is lit green-white,
+// and adapting to the whole room turned that corner teal.
 // Per frame: the white follows the instant's light (adaptation is fast beside the day's changes; the
 // exposure, which shows the day's brightness, is fixed for a time-lapse, core/exposure.h). A frame
 // without an interior, or without light in it, is not adapted (the identity).
 #include <array>
+#include <cstdint>
 #include <optional>
+#include <span>
 #include <string_view>
 
 #include "core/spectrum.h"
@@ -57,8 +67,16 @@ enum class AdaptationMode { room, none };
 /// InputError "--adaptation 'TEXT': …" for anything else.
 AdaptationMode parse_adaptation(std::string_view text);
 
-/// The adaptation for a frame: to its room's light in `room` mode when the frame has an interior
-/// with light in it; otherwise the identity.
-Adaptation frame_adaptation(const std::optional<InteriorLighting>& interior, AdaptationMode mode);
+/// The light on the stone in view: the log-average XYZ of the pixels whose surface is kStoneSurface or
+/// kFloorSurface and whose X, Y, Z are all > 0 (rgb linear sRGB, 3 per pixel, any scale), divided per
+/// channel by `mean_reflectance` (Interior::mean_reflectance). nullopt without such pixels.
+std::optional<Xyz> stone_white(std::span<const float> rgb, std::span<const std::int32_t> surface,
+                               const std::array<double, 3>& mean_reflectance);
+
+/// The adaptation for a frame in `room` mode when the frame has an interior with light in it: to
+/// `in_view` (stone_white of the frame) when given, else to the room's light; D from the room's mean
+/// luminance. Otherwise the identity.
+Adaptation frame_adaptation(const std::optional<InteriorLighting>& interior, const std::optional<Xyz>& in_view,
+                            AdaptationMode mode);
 
 }  // namespace vitrail

@@ -5,11 +5,13 @@
 #include <cmath>
 #include <algorithm>
 #include <limits>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "core/chromatic_adaptation.h"
 #include "core/error.h"
+#include "core/interior_geometry.h"
 #include "core/pane_lighting.h"
 #include "core/spectrum.h"
 
@@ -87,17 +89,38 @@ TEST(ChromaticAdaptation, GreyStoneUnderPurpleLightLooksNearlyGrey) {
 }
 
 TEST(ChromaticAdaptation, FrameAdaptationNeedsAnInteriorWithLight) {
-  EXPECT_TRUE(frame_adaptation(std::nullopt, AdaptationMode::room).identity());
+  EXPECT_TRUE(frame_adaptation(std::nullopt, kPurple, AdaptationMode::room).identity());
   InteriorLighting light;
-  EXPECT_TRUE(frame_adaptation(light, AdaptationMode::room).identity());  // night: no flux
+  EXPECT_TRUE(frame_adaptation(light, kPurple, AdaptationMode::room).identity());  // night: no flux
   light.transmitted_flux = kPurple;
   light.mean_luminance_cd_m2 = 20.0;
-  const Adaptation a = frame_adaptation(light, AdaptationMode::room);
-  EXPECT_FALSE(a.identity());
-  const Adaptation b = adaptation_to_d65(kPurple, adaptation_degree(20.0));
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) EXPECT_DOUBLE_EQ(a.m[r][c], b.m[r][c]);
-  EXPECT_TRUE(frame_adaptation(light, AdaptationMode::none).identity());
+  const auto same = [](const Adaptation& a, const Adaptation& b) {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        if (a.m[r][c] != b.m[r][c]) return false;
+    return true;
+  };
+  // The stone in view when it is given, else the room's light.
+  const Xyz green{0.9, 1.0, 0.8};
+  EXPECT_TRUE(same(frame_adaptation(light, green, AdaptationMode::room), adaptation_to_d65(green, adaptation_degree(20.0))));
+  EXPECT_TRUE(same(frame_adaptation(light, std::nullopt, AdaptationMode::room), adaptation_to_d65(kPurple, adaptation_degree(20.0))));
+  EXPECT_FALSE(frame_adaptation(light, std::nullopt, AdaptationMode::room).identity());
+  EXPECT_TRUE(frame_adaptation(light, green, AdaptationMode::none).identity());
+}
+
+TEST(ChromaticAdaptation, StoneWhiteIsTheStonesMeanLightOverItsReflectance) {
+  // Three pixels: glass (pane 7), stone and floor; the glass does not count.
+  const Rgb a = xyz_to_linear_srgb({0.30, 0.25, 0.40}), b = xyz_to_linear_srgb({0.10, 0.15, 0.20});
+  const std::vector<float> rgb = {50.0f, 1.0f, 1.0f, float(a.r), float(a.g), float(a.b), float(b.r), float(b.g), float(b.b)};
+  const std::vector<std::int32_t> surface = {7, kStoneSurface, kFloorSurface};
+  const std::optional<Xyz> w = stone_white(rgb, surface, {0.4, 0.5, 0.25});
+  ASSERT_TRUE(w);
+  // The log-average XYZ (√(0.30 · 0.10), √(0.25 · 0.15), √(0.40 · 0.20)) over ρ̄ per channel.
+  EXPECT_NEAR(w->x, std::sqrt(0.30 * 0.10) / 0.4, 2e-4);
+  EXPECT_NEAR(w->y, std::sqrt(0.25 * 0.15) / 0.5, 2e-4);
+  EXPECT_NEAR(w->z, std::sqrt(0.40 * 0.20) / 0.25, 2e-4);
+  EXPECT_FALSE(stone_white(std::vector<float>{1, 1, 1}, std::vector<std::int32_t>{3}, {0.4, 0.4, 0.4}));  // no stone in view
+  EXPECT_FALSE(stone_white(std::vector<float>{0, 0, 0}, std::vector<std::int32_t>{kStoneSurface}, {0.4, 0.4, 0.4}));  // unlit
 }
 
 TEST(ChromaticAdaptation, ParsesItsOption) {

@@ -136,15 +136,16 @@ TEST_F(Aov, SumIsTheFrameAndDirectIsThePool) {
 }
 
 // The display's chromatic adaptation (core/chromatic_adaptation.h) on a room lit through cobalt blue
-// glass: as measured the stone's PNG pixels are blue; adapted to the room's light they are close to grey
-// (what 1 − D leaves), and write_png writes exactly that. A room seen from the scene's view.
+// glass: as measured the stone's PNG pixels are blue; adapted to the light on the stone in view they are
+// close to grey (what 1 − D leaves), and write_png writes exactly that. A room seen from the scene's view.
 TEST_F(Aov, AdaptationTurnsTheBlueRoomsStoneNearlyGrey) {
   const Scene scene = load_scene(kScenes / "box_cobalt.toml");
   const FramePipeline pipeline(scene);
   Renderer renderer(scene, pipeline.features(), kSize, kSize);
   const Frame frame = pipeline.at(sun_at(180, 35));
   app::FrameImage image = app::frame_image(renderer.render(frame.lighting));
-  const Adaptation room = frame_adaptation(frame.lighting.interior, AdaptationMode::room);
+  const Adaptation room = frame_adaptation(
+      frame.lighting.interior, stone_white(image.rgb, image.surface, scene.interior->mean_reflectance), AdaptationMode::room);
   ASSERT_FALSE(room.identity());
   const double ev100 = ev100_from_average_luminance(*app::image_key(image));
   const double l_max = saturation_luminance(ev100);
