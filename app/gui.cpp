@@ -269,16 +269,15 @@ void GuiApp::render_frame() {
   if (draw_dirty_) {
     renderer_->draw(frame_->lighting);
     draw_dirty_ = false;
-    // The eye's adaptation to the stone in view, as `vitrail render` takes it from its frame: read back
-    // only when the frame was redrawn (about 10 MB at 940×510).
+    // The eye's adaptation to the stone in view, as `vitrail render` takes it from its frame (the white's
+    // scale does not matter: radiance here, cd/m² there): read back only when the frame was redrawn
+    // (about 10 MB at 940×510).
     adapt_ = {};
     if (renderer_->interior() && adaptation_ != AdaptationMode::none && scene_.interior) {
       const std::vector<float> rgba = renderer_->framebuffer().read_rgba();
       const std::vector<std::int32_t> surface = renderer_->framebuffer().read_int();
-      std::vector<float> rgb(3 * surface.size());
-      for (std::size_t k = 0; k < surface.size(); ++k)
-        for (std::size_t c = 0; c < 3; ++c) rgb[3 * k + c] = static_cast<float>(kMaxLuminousEfficacy) * rgba[4 * k + c];
-      adapt_ = frame_adaptation(frame_->lighting.interior, stone_white(rgb, surface, scene_.interior->mean_reflectance), adaptation_);
+      adapt_ = frame_adaptation(frame_->lighting.interior, stone_white(rgba, surface, scene_.interior->mean_reflectance, 4),
+                                adaptation_);
     }
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

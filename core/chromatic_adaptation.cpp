@@ -22,8 +22,16 @@ glm::dmat3 from_rows(const double (&a)[3][3]) {
   return m;
 }
 
-// linear sRGB → XYZ (core/spectrum.cpp linear_srgb_to_xyz, IEC 61966-2-1).
-const double kSrgbToXyz[3][3] = {{0.4124, 0.3576, 0.1805}, {0.2126, 0.7152, 0.0722}, {0.0193, 0.1192, 0.9505}};
+// linear sRGB → XYZ, linear_srgb_to_xyz's matrix (IEC 61966-2-1): its columns are the primaries.
+glm::dmat3 srgb_to_xyz() {
+  glm::dmat3 m;
+  const Rgb basis[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int c = 0; c < 3; ++c) {
+    const Xyz x = linear_srgb_to_xyz(basis[c]);
+    m[c] = glm::dvec3(x.x, x.y, x.z);
+  }
+  return m;
+}
 
 }  // namespace
 
@@ -42,10 +50,10 @@ double adaptation_degree(double l_a_cd_m2) {
 Adaptation adaptation_to_d65(const Xyz& white, double degree) {
   const double d = std::clamp(std::isfinite(degree) ? degree : 0.0, 0.0, 1.0);
   // The cone space seen from linear sRGB: sRGB → XYZ → CAT02. sRGB's white (1, 1, 1) is D65.
-  const glm::dmat3 to_cone = from_rows(kCat02) * from_rows(kSrgbToXyz);
+  const glm::dmat3 to_xyz = srgb_to_xyz(), to_cone = from_rows(kCat02) * to_xyz;
   const glm::dvec3 cw = from_rows(kCat02) * glm::dvec3(white.x, white.y, white.z);
   const glm::dvec3 cd = to_cone * glm::dvec3(1.0);
-  const double yd = kSrgbToXyz[1][0] + kSrgbToXyz[1][1] + kSrgbToXyz[1][2];
+  const double yd = (to_xyz * glm::dvec3(1.0)).y;  // D65's Y
   if (!(white.y > 0) || !std::isfinite(white.y) || !(cw.x > 0 && cw.y > 0 && cw.z > 0) || !std::isfinite(cw.x + cw.y + cw.z))
     return {};
   glm::dmat3 gain(1.0);
@@ -64,15 +72,16 @@ AdaptationMode parse_adaptation(std::string_view text) {
 }
 
 std::optional<Xyz> stone_white(std::span<const float> rgb, std::span<const std::int32_t> surface,
-                               const std::array<double, 3>& mean_reflectance) {
-  VITRAIL_CHECK_OP(rgb.size(), ==, 3 * surface.size());
+                               const std::array<double, 3>& mean_reflectance, std::size_t stride) {
+  VITRAIL_CHECK(stride >= 3);
+  VITRAIL_CHECK_OP(rgb.size(), ==, stride * surface.size());
   // The log-average per X, Y, Z (the exposure key's, core/exposure.h): a bright pool on a small part of
   // the stone in view weighs as its area, not as its brightness.
   double lx = 0, ly = 0, lz = 0;
   std::size_t n = 0;
   for (std::size_t k = 0; k < surface.size(); ++k) {
     if (surface[k] != kStoneSurface && surface[k] != kFloorSurface) continue;
-    const Xyz p = linear_srgb_to_xyz({rgb[3 * k], rgb[3 * k + 1], rgb[3 * k + 2]});
+    const Xyz p = linear_srgb_to_xyz({rgb[stride * k], rgb[stride * k + 1], rgb[stride * k + 2]});
     if (!(p.x > 0 && p.y > 0 && p.z > 0) || !std::isfinite(p.x + p.y + p.z)) continue;  // unlit stone has no colour
     lx += std::log(p.x);
     ly += std::log(p.y);

@@ -30,6 +30,7 @@
 // exposure, which shows the day's brightness, is fixed for a time-lapse, core/exposure.h). A frame
 // without an interior, or without light in it, is not adapted (the identity).
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -68,10 +69,11 @@ enum class AdaptationMode { room, none };
 AdaptationMode parse_adaptation(std::string_view text);
 
 /// The light on the stone in view: the log-average XYZ of the pixels whose surface is kStoneSurface or
-/// kFloorSurface and whose X, Y, Z are all > 0 (rgb linear sRGB, 3 per pixel, any scale), divided per
-/// channel by `mean_reflectance` (Interior::mean_reflectance). nullopt without such pixels.
+/// kFloorSurface and whose X, Y, Z are all > 0 (rgb linear sRGB, any scale: R, G, B first of each
+/// pixel's `stride` floats, 3 for RGB, 4 for a framebuffer's RGBA), divided per channel by
+/// `mean_reflectance` (Interior::mean_reflectance). nullopt without such pixels.
 std::optional<Xyz> stone_white(std::span<const float> rgb, std::span<const std::int32_t> surface,
-                               const std::array<double, 3>& mean_reflectance);
+                               const std::array<double, 3>& mean_reflectance, std::size_t stride = 3);
 
 /// The adaptation for a frame in `room` mode when the frame has an interior with light in it: to
 /// `in_view` (stone_white of the frame) when given, else to the room's light; D from the room's mean

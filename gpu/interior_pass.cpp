@@ -279,19 +279,23 @@ void InteriorPass::draw_haze(const Framebuffer& frame, const glm::dmat4& view_pr
   }
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
-  haze_->use();
   const glm::mat4 inverse(glm::inverse(view_projection));
-  glUniformMatrix4fv(haze_uniform::kInverseViewProjection, 1, GL_FALSE, glm::value_ptr(inverse));
-  glUniform3f(haze_uniform::kCamera, static_cast<float>(camera.x), static_cast<float>(camera.y), static_cast<float>(camera.z));
+  const Haze& h = options_.haze;
+  // The uniforms haze.frag and hazeup.frag share (the same locations in both programs).
+  const auto shared_uniforms = [&] {
+    glUniformMatrix4fv(haze_uniform::kInverseViewProjection, 1, GL_FALSE, glm::value_ptr(inverse));
+    glUniform3f(haze_uniform::kCamera, static_cast<float>(camera.x), static_cast<float>(camera.y), static_cast<float>(camera.z));
+    glUniform3f(haze_uniform::kHaze, static_cast<float>(h.scattering_per_m), static_cast<float>(h.extinction_per_m()), static_cast<float>(h.g));
+    glUniform2f(haze_uniform::kSize, static_cast<float>(frame.width()), static_cast<float>(frame.height()));
+    glUniform1i(haze_uniform::kFactor, f);
+  };
+  haze_->use();
+  shared_uniforms();
   glUniform3f(haze_uniform::kSun, static_cast<float>(sun_.x), static_cast<float>(sun_.y), static_cast<float>(sun_.z));
   glUniformMatrix4fv(haze_uniform::kSunMatrix, 1, GL_FALSE, glm::value_ptr(sun_lookup_));
   glUniform1f(haze_uniform::kTexelM, static_cast<float>(texel_m_));
   glUniform1f(haze_uniform::kDepthM, static_cast<float>(depth_m_));
-  const Haze& h = options_.haze;
-  glUniform3f(haze_uniform::kHaze, static_cast<float>(h.scattering_per_m), static_cast<float>(h.extinction_per_m()), static_cast<float>(h.g));
   glUniform1i(haze_uniform::kSteps, options_.haze_steps);
-  glUniform2f(haze_uniform::kSize, static_cast<float>(frame.width()), static_cast<float>(frame.height()));
-  glUniform1i(haze_uniform::kFactor, f);
   glBindTextureUnit(0, interior_map_.texture());
   glBindTextureUnit(2, frame.depth_texture());
   glBindTextureUnit(3, beam_map_->texture());
@@ -302,11 +306,7 @@ void InteriorPass::draw_haze(const Framebuffer& frame, const glm::dmat4& view_pr
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_SRC1_COLOR);
     hazeup_->use();
-    glUniformMatrix4fv(haze_uniform::kInverseViewProjection, 1, GL_FALSE, glm::value_ptr(inverse));
-    glUniform3f(haze_uniform::kCamera, static_cast<float>(camera.x), static_cast<float>(camera.y), static_cast<float>(camera.z));
-    glUniform3f(haze_uniform::kHaze, static_cast<float>(h.scattering_per_m), static_cast<float>(h.extinction_per_m()), static_cast<float>(h.g));
-    glUniform2f(haze_uniform::kSize, static_cast<float>(frame.width()), static_cast<float>(frame.height()));
-    glUniform1i(haze_uniform::kFactor, f);
+    shared_uniforms();
     glBindTextureUnit(2, frame.depth_texture());
     glBindTextureUnit(4, haze_low_->texture());
     glDrawArrays(GL_TRIANGLES, 0, 3);

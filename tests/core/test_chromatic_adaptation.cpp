@@ -119,6 +119,13 @@ TEST(ChromaticAdaptation, StoneWhiteIsTheStonesMeanLightOverItsReflectance) {
   EXPECT_NEAR(w->x, std::sqrt(0.30 * 0.10) / 0.4, 2e-4);
   EXPECT_NEAR(w->y, std::sqrt(0.25 * 0.15) / 0.5, 2e-4);
   EXPECT_NEAR(w->z, std::sqrt(0.40 * 0.20) / 0.25, 2e-4);
+  // The same pixels as a framebuffer's RGBA (the GUI's readback): the same white.
+  std::vector<float> rgba;
+  for (std::size_t k = 0; k < surface.size(); ++k) rgba.insert(rgba.end(), {rgb[3 * k], rgb[3 * k + 1], rgb[3 * k + 2], 99.0f});
+  const std::optional<Xyz> w4 = stone_white(rgba, surface, {0.4, 0.5, 0.25}, 4);
+  ASSERT_TRUE(w4);
+  EXPECT_DOUBLE_EQ(w4->x, w->x);
+  EXPECT_DOUBLE_EQ(w4->z, w->z);
   EXPECT_FALSE(stone_white(std::vector<float>{1, 1, 1}, std::vector<std::int32_t>{3}, {0.4, 0.4, 0.4}));  // no stone in view
   EXPECT_FALSE(stone_white(std::vector<float>{0, 0, 0}, std::vector<std::int32_t>{kStoneSurface}, {0.4, 0.4, 0.4}));  // unlit
 }
