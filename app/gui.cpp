@@ -142,7 +142,11 @@ void GuiApp::refresh_frame() {
     day_ = s;
     // One exposure for the day, from the glass in view over its instants (`vitrail timelapse`'s
     // auto-fixed), metered for the camera and viewport the day's work started with.
-    if (exposure_.mode == ExposureSetting::Mode::auto_fixed) auto_ev_ = fixed_ev100(day_->key_cd_m2).value_or(0.0);
+    if (exposure_.mode == ExposureSetting::Mode::auto_fixed) {
+      std::vector<double> elevation;
+      for (const SolarPosition& sun : day_->sun) elevation.push_back(sun.elevation_deg);
+      auto_ev_ = fixed_ev100(day_->key_cd_m2, elevation).value_or(0.0);
+    }
   }
   if (!frame_ || frame_time_ != timeline_->now()) {
     frame_time_ = timeline_->now();

@@ -230,6 +230,7 @@ json settings_json(const TimelapseSettings& o, const Scene& scene, const FramePi
 struct SeriesDone {
   json instants = json::array();              ///< the manifest's, this run's share
   std::vector<std::optional<double>> keys;    ///< per instant of the whole run, when metered
+  std::vector<double> sun_elevation_deg;      ///< per instant of the whole run, when metered
 };
 
 /// Pass 1 (CPU): panes.csv (and a shard's luminance.csv), the charts and the exposure keys. The
@@ -257,6 +258,7 @@ SeriesDone run_series(const TimelapseSettings& o, const Scene& scene, const Fram
   std::optional<ExposureMeter> meter_of;
   if (meter) meter_of.emplace(scene, scene.camera, pipeline.features(), o.width, o.height);
   r.keys.resize(in.all.size());
+  r.sun_elevation_deg.resize(in.all.size());
   std::vector<bool> is_mine(in.all.size(), false);
   for (std::size_t i : in.mine) is_mine[i] = true;
   series_pass(
@@ -268,7 +270,7 @@ SeriesDone run_series(const TimelapseSettings& o, const Scene& scene, const Fram
       [&](std::size_t i) { return static_cast<bool>(is_mine[i]); },
       [&](const SeriesInstant& s) {
         const std::size_t i = s.index;
-        if (meter) r.keys[i] = s.key;
+        if (meter) r.keys[i] = s.key, r.sun_elevation_deg[i] = s.frame.sun.elevation_deg;
         if (!s.series) return;
         const SeriesFrame& f = *s.series;
         const std::string utc = format_iso8601(s.t, Zone::utc()), local = format_iso8601(s.t, zone);
@@ -299,10 +301,11 @@ SeriesDone run_series(const TimelapseSettings& o, const Scene& scene, const Fram
 
 /// The EV100 of each instant (a frame without light, or a day without any, is black at any EV100: 0).
 std::vector<double> exposures(const ExposureSetting& exposure, const std::vector<Instant>& instants,
-                              const std::vector<std::optional<double>>& keys) {
+                              const SeriesDone& series) {
+  const std::vector<std::optional<double>>& keys = series.keys;
   std::vector<double> ev100(instants.size(), exposure.ev100);
   if (exposure.mode == ExposureSetting::Mode::auto_fixed) {
-    ev100.assign(instants.size(), fixed_ev100(keys).value_or(0.0));
+    ev100.assign(instants.size(), fixed_ev100(keys, series.sun_elevation_deg).value_or(0.0));
   } else if (exposure.mode == ExposureSetting::Mode::adapt) {
     std::vector<double> seconds;
     for (Instant t : instants) seconds.push_back(std::chrono::duration<double>(t - instants.front()).count());
@@ -373,7 +376,7 @@ void run_single(const TimelapseSettings& o) {
   SeriesDone series = run_series(o, scene, pipeline, in, zone, out, dir, report, sensors.get());
   if (sensors) sensors->finish();
   const double series_s = seconds_since(t_series);
-  const std::vector<double> ev100 = exposures(o.exposure, in.all, series.keys);
+  const std::vector<double> ev100 = exposures(o.exposure, in.all, series);
   if (out.frames())
     for (json& inst : series.instants) inst["ev100"] = ev100[inst["index"].get<std::size_t>()];
   // False colour: one scale for the run, --false-color-range or the run's exposure (the median EV100

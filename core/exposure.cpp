@@ -103,16 +103,21 @@ std::optional<double> ExposureMeter::key(const FrameLighting& lighting) const {
   return std::exp(share * std::log(*glass) + (1 - share) * std::log(room)) * compensation;
 }
 
-std::optional<double> fixed_ev100(std::span<const std::optional<double>> keys) {
-  double sum = 0;
-  std::size_t n = 0;
-  for (const auto& k : keys) {
-    if (!k) continue;
-    sum += std::log(*k);
-    ++n;
-  }
-  if (n == 0) return std::nullopt;
-  return ev100_from_average_luminance(std::exp(sum / static_cast<double>(n)));
+std::optional<double> fixed_ev100(std::span<const std::optional<double>> keys, std::span<const double> sun_elevation_deg) {
+  VITRAIL_CHECK_OP(keys.size(), ==, sun_elevation_deg.size());
+  const auto log_mean = [&](bool day_only) -> std::optional<double> {
+    double sum = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (!keys[i] || (day_only && !(sun_elevation_deg[i] > 0))) continue;
+      sum += std::log(*keys[i]);
+      ++n;
+    }
+    if (n == 0) return std::nullopt;
+    return ev100_from_average_luminance(std::exp(sum / static_cast<double>(n)));
+  };
+  if (auto day = log_mean(true)) return day;
+  return log_mean(false);
 }
 
 double adapt_ev100(double ev100, double key, double dt, double tau) {

@@ -14,8 +14,11 @@
 // exp(mean ln Y) over the pixels that show a pane with Y > 0 (Reinhard et al. 2002's "log-average
 // luminance"; cames, the dark enclosure and unlit glass are left out, so a frame half of whose panes face
 // away from the sun is not metered darker for it). A frame with no lit glass (night) has no key.
-//   auto-fixed: one EV100 for the whole sequence, from the mean of ln(key) over the frames that have one,
-//               so the day's brightness change stays visible: noon is brighter than dawn.
+//   auto-fixed: one EV100 for the whole sequence, from the mean of ln(key) over the frames with the sun
+//               up that have one, so the day's brightness change stays visible: noon is brighter than
+//               dawn. A night frame's key (the room in twilight and starlight, 10-25 stops below the
+//               day's) would drag the log-mean down and put the day's noon stops past white; only a run
+//               with no frame of the sun up (twilight, polar night) meters its night frames.
 //   adapt[:S]:  each frame's EV100 follows the keys through an exponential filter in EV with time
 //               constant S seconds of simulated time (eye adaptation); a frame without a key keeps the
 //               last EV100, frames before the first key take the first.
@@ -99,8 +102,9 @@ private:
 /// solution of dEV/dt = (EV100(key) − EV) / tau, so a constant key gives the same curve at any step and
 /// a step ≫ tau lands on the key.
 double adapt_ev100(double ev100, double key, double dt, double tau);
-/// auto-fixed: EV100 of the log-mean of the keys present; nullopt when none is.
-std::optional<double> fixed_ev100(std::span<const std::optional<double>> keys);
+/// auto-fixed: EV100 of the log-mean of the keys present of the frames whose sun elevation (degrees, one
+/// per key) is above 0, or of every key present when none of those has one; nullopt when no key is.
+std::optional<double> fixed_ev100(std::span<const std::optional<double>> keys, std::span<const double> sun_elevation_deg);
 /// adapt: one EV100 per frame; `seconds` the frames' times (non-decreasing), `tau` > 0 the time
 /// constant. All nullopt when no frame has a key.
 std::vector<std::optional<double>> adapted_ev100(std::span<const std::optional<double>> keys,

@@ -150,8 +150,9 @@ void frames() {
   gpu::Renderer renderer(scene, pipeline.features(), W, H);
   const auto image_at = [&](Instant t) { return app::frame_image(renderer.render(pipeline.at(t).lighting)); };
 
-  // The day's instants every 5 min from local midnight: night frames have no key and never are the
-  // brightest, so this is the default time-lapse's instant set up to its phase.
+  // The day's instants every 5 min from local midnight: auto-fixed meters only the frames with the sun
+  // up and night frames are never the brightest, so this is the default time-lapse's instant set up to
+  // its phase.
   struct Day {
     std::vector<Instant> t;
     std::vector<std::optional<double>> keys;
@@ -181,7 +182,7 @@ void frames() {
     const Day d = day_of(date);
     const double day_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double old_sat = old_auto_saturation(image_at(d.t[d.brightest]));
-    const double ev_new = fixed_ev100(d.keys).value_or(0.0);
+    const double ev_new = fixed_ev100(d.keys, d.elevation).value_or(0.0);
     const double new_sat = saturation_luminance(ev_new);
     std::printf("%s: %zu instants metered in %.1f s (series and meter); old auto-fixed: brightest instant %s, saturation "
                 "%.0f cd/m² (EV100 %.2f); new auto-fixed EV100 %.2f (L_max %.0f cd/m²)\n\n",

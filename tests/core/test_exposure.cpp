@@ -81,9 +81,27 @@ TEST(Exposure, KeyIsTheLogAverageOfTheLitGlass) {
 
 TEST(Exposure, AutoFixedIsTheLogMeanOfTheKeysThatExist) {
   const std::vector<std::optional<double>> keys = {std::nullopt, 40.0, 4000.0, std::nullopt};
-  ASSERT_TRUE(fixed_ev100(keys).has_value());
-  EXPECT_NEAR(*fixed_ev100(keys), ev100_from_average_luminance(400.0), 1e-12);
-  EXPECT_FALSE(fixed_ev100(std::vector<std::optional<double>>(3)).has_value());
+  const std::vector<double> up = {10, 20, 30, 40};
+  ASSERT_TRUE(fixed_ev100(keys, up).has_value());
+  EXPECT_NEAR(*fixed_ev100(keys, up), ev100_from_average_luminance(400.0), 1e-12);
+  EXPECT_FALSE(fixed_ev100(std::vector<std::optional<double>>(3), std::vector<double>(3, 10.0)).has_value());
+}
+
+TEST(Exposure, AutoFixedMetersTheDayNotTheNight) {
+  // A day from midnight: night and twilight frames keep keys of starlight and dusk, 10-25 stops below
+  // the day's. In the log-mean they would give 7.3e-3 cd/m2 (EV100 -4.1), the noon frame's key 19 stops over.
+  const std::vector<std::optional<double>> keys = {1e-6, 1e-3, 40.0, 4000.0, 1e-3, 1e-6};
+  const std::vector<double> elevation = {-40, -10, 5, 30, -8, -40};
+  ASSERT_TRUE(fixed_ev100(keys, elevation).has_value());
+  EXPECT_NEAR(*fixed_ev100(keys, elevation), ev100_from_average_luminance(400.0), 1e-12);
+  // A run with the sun never up (a dusk, a polar night) meters what it has.
+  const std::vector<std::optional<double>> dusk = {1e-1, 1e-3};
+  const std::vector<double> below = {-2, -10};
+  ASSERT_TRUE(fixed_ev100(dusk, below).has_value());
+  EXPECT_NEAR(*fixed_ev100(dusk, below), ev100_from_average_luminance(1e-2), 1e-12);
+  // The sun up but no key among those frames (the panes in view unlit): the others are metered.
+  const std::vector<std::optional<double>> unlit = {std::nullopt, 1e-2};
+  EXPECT_NEAR(*fixed_ev100(unlit, std::vector<double>{10, -5}), ev100_from_average_luminance(1e-2), 1e-12);
 }
 
 TEST(Exposure, AdaptFollowsTheKeyWithTheTimeConstantAtAnyStep) {
