@@ -20,6 +20,9 @@ void add_gui_command(CLI::App& app) {
   cmd->add_option("--adaptation", o->adaptation,
                   "Colour: room (the eye adapted to the light of the room, CIECAM02) or none (as measured)")
       ->capture_default_str();
+  cmd->add_option("--glare", o->glare,
+                  "The eye's disability glare around bright glass (CIE 146:2002 Stiles-Holladay): on (a 25-year-old's "
+                  "eye), off, or the observer's age in years")->capture_default_str();
   cmd->add_flag("--false-color", o->false_color, "Start with the viewport in false colour (log cd/m2 bands, a legend)");
   cmd->add_option("--view", o->view, "Start from a named view: default, plan or one of the scene's [[view]]s");
   cmd->add_option("--haze", o->haze, "Light shafts, S[,G[,A]] as render's --haze (0 = off)")->capture_default_str();

@@ -10,6 +10,7 @@
 #include "app/image_io.h"
 #include "app/sky_option.h"
 #include "core/chromatic_adaptation.h"
+#include "core/glare.h"
 #include "core/civil_time.h"
 #include "core/error.h"
 #include "core/exposure.h"
@@ -40,7 +41,7 @@ struct RenderOptions {
   bool label = false;
   bool cpu = false;
   bool half = false;
-  std::string view, haze = "0", adaptation = "room";
+  std::string view, haze = "0", adaptation = "room", glare = "on";
   bool no_interior = false;
   SkyOptions sky;
 };
@@ -53,6 +54,7 @@ void run(const RenderOptions& o) {
     throw InputError("--false-color: --out '" + o.out + "' must be a .png (an EXR stays linear; its luminance.Y is the data)");
   const ExposureSetting exposure = parse_exposure(o.exposure);
   const AdaptationMode adaptation = parse_adaptation(o.adaptation);
+  const std::optional<double> glare_age = parse_glare(o.glare);
   // Parsed before any work, so a bad range is the only output (a plain value: GCC 12 sees a
   // std::optional<FalseColorScale> here as maybe-uninitialized).
   const FalseColorScale false_color_range =
@@ -123,6 +125,11 @@ void run(const RenderOptions& o) {
       label = format_date(local_date(t, zone)) + " " + format_local_clock(t, zone, false) + " " + scene.site.zone +
               "\nsun azimuth " + fixed(sun.azimuth_deg, 1) + " deg, elevation " + fixed(sun.elevation_deg, 1) + " deg";
     const FalseColorScale scale = o.false_color_range ? false_color_range : false_color_scale_for_ev100(ev100);
+    // The eye's glare on what a person would see: not on the false colour (a measurement) nor the plan
+    // (a map from above, no one's eye).
+    if (glare_age && !o.false_color && !o.false_color_range && o.view != "plan")
+      apply_glare(image.rgb, image.width, image.height,
+                  glare_kernel(pixel_pitch_deg(scene.camera.fov_deg, image.height), *glare_age));
     const bool black = write_png(o.out, image, ev100, label, o.false_color || o.false_color_range ? &scale : nullptr);
     if (black)
       std::fprintf(stderr, "vitrail: warning: %s is entirely black: %s\n", o.out.c_str(),
@@ -154,6 +161,10 @@ void add_render_command(CLI::App& app) {
                   "for one frame)")->capture_default_str();
   cmd->add_option("--adaptation", o->adaptation,
                   "PNG colour: room (the eye adapted to the light of the room, CIECAM02) or none (as measured)")
+      ->capture_default_str();
+  cmd->add_option("--glare", o->glare,
+                  "PNG: the eye's disability glare around bright glass (CIE 146:2002 Stiles-Holladay): on (a 25-year-old's "
+                  "eye), off, or the observer's age in years")
       ->capture_default_str();
   cmd->add_flag("--label", o->label, "Burn the date, local time, zone and sun position into the PNG");
   cmd->add_flag("--cpu", o->cpu, "Use the double-precision CPU reference renderer instead of the GPU");

@@ -25,6 +25,7 @@ struct TimelapseArgs {
   int width = 1280, height = 720;
   std::string exposure = "auto-fixed";
   std::string adaptation = "room";
+  std::string glare = "on";
   bool false_color = false;
   std::optional<std::string> false_color_range;
   std::optional<double> fps;
@@ -65,6 +66,7 @@ TimelapseSettings settings_of(const TimelapseArgs& a) {
   if (a.shard) s.shard = parse_shard(*a.shard);
   s.exposure = parse_exposure(a.exposure);
   s.adaptation = parse_adaptation(a.adaptation);
+  s.glare = parse_glare(a.glare);
   check_image_size(a.width, a.height);
   s.width = a.width, s.height = a.height;
   if (a.jobs < 0 || a.jobs > 256) throw InputError("--jobs must be 0..256 (0: one per hardware thread)");
@@ -115,6 +117,9 @@ void add_timelapse_command(CLI::App& app) {
   cmd->add_option("--adaptation", o->adaptation,
                   "PNG and MP4 colour: room (each frame as the eye adapted to the light of the room sees it, CIECAM02) "
                   "or none (as measured)")->capture_default_str();
+  cmd->add_option("--glare", o->glare,
+                  "PNG and MP4: the eye's disability glare around bright glass (CIE 146:2002 Stiles-Holladay): on (a "
+                  "25-year-old's eye), off, or the observer's age in years (not in false colour)")->capture_default_str();
   cmd->add_flag("--false-color", o->false_color,
                 "PNG and MP4 frames in false colour: bands of log luminance with a cd/m2 legend");
   cmd->add_option("--false-color-range", o->false_color_range,

@@ -44,6 +44,7 @@ Startup prepare(const GuiOptions& o) {
   s.optics = parse_optics_model(o.optics);
   s.exposure = parse_exposure(o.exposure);
   s.adaptation = parse_adaptation(o.adaptation);
+  s.glare = parse_glare(o.glare);
   const Zone zone = Zone::parse(s.site.zone);
   s.start = o.time ? parse_iso8601(*o.time, zone) : date::floor<Microseconds>(std::chrono::system_clock::now());
   return s;
@@ -59,11 +60,14 @@ GuiApp::GuiApp(const GuiOptions& o, Startup s)
       exposure_(s.exposure),
       adaptation_(s.adaptation),
       false_color_(o.false_color),
+      glare_age_(s.glare),
+      glare_(s.glare.has_value()),
       haze_(s.haze),
       camera_(s.camera),
       context_(gpu::GlContext::window(o.width, o.height, "vitrail", true)),
       script_(std::move(s.script)) {
   scene_.site = s.site;
+  plan_camera_ = view_camera(scene_, "plan");
   scripted_ = o.script.has_value() || o.quit_after_frames > 0;
   timeline_ = std::make_unique<Timeline>(Zone::parse(scene_.site.zone), s.start);
   export_dir_ = "vitrail-export-" + format_date(timeline_->date());
@@ -257,6 +261,7 @@ TimelapseSettings GuiApp::export_options(const std::string& dir) const {
   t.frames.set(FrameSet::mp4, export_mp4_);
   t.exposure = exposure_;
   t.adaptation = adaptation_;
+  t.glare = glare_ ? glare_age_.value_or(kGlareDefaultAge) : std::optional<double>{};
   t.optics = optics_;
   t.sky = sky_;  // the sky panel's choice (an EPW sky holds its file)
   t.site = scene_.site;
@@ -290,8 +295,16 @@ void GuiApp::render_frame() {
   glClear(GL_COLOR_BUFFER_BIT);
   if (false_color_)
     display_->draw_false_color(renderer_->framebuffer(), viewport_, false_color_scale_for_ev100(ev100()));
-  else
+  else if (glare_ && !(camera_.position == plan_camera_.position && camera_.look_at == plan_camera_.look_at &&
+                       camera_.fov_deg == plan_camera_.fov_deg)) {
+    // The eye's glare (core/glare.h) for the camera shown, as `vitrail render` gives its PNG; not on the
+    // plan (a map from above) nor in false colour (a measurement).
+    const GlareKernel kernel =
+        glare_kernel(pixel_pitch_deg(camera_.fov_deg, renderer_->framebuffer().height()), glare_age_.value_or(kGlareDefaultAge));
+    display_->draw(renderer_->framebuffer(), viewport_, ev100(), adapt_, &kernel);
+  } else {
     display_->draw(renderer_->framebuffer(), viewport_, ev100(), adapt_);
+  }
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }

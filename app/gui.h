@@ -17,6 +17,7 @@ struct GuiOptions {
   std::string adaptation = "room";      ///< room | none: the eye's chromatic adaptation (core/chromatic_adaptation.h)
   std::string view;                     ///< a named view to start from (core/scene.h view_camera); empty: the scene's camera
   std::string haze = "0";               ///< light shafts, as render's --haze (core/haze.h); 0 = off
+  std::string glare = "on";             ///< on | off | the observer's age: the eye's disability glare (core/glare.h)
   int width = 1280, height = 720;       ///< window size, screen coordinates
   std::optional<std::string> screenshot;  ///< PNG of the whole window after the last frame
   int quit_after_frames = 0;            ///< 0: run until the window is closed

@@ -16,6 +16,7 @@
 #include <vector>
 
 // epoxy (through gpu/) is the GL header; GLFW must not pull in another.
+#include "core/glare.h"
 #include "core/sky_light.h"
 #include "gpu/context.h"
 #include "gpu/display.h"
@@ -57,6 +58,7 @@ struct Startup {
   std::vector<ScriptLine> script;
   Camera camera;  // --view's (the scene's own without it)
   Haze haze;      // --haze
+  std::optional<double> glare;  // --glare: the observer's age, nullopt off
 };
 Startup prepare(const GuiOptions& o);
 
@@ -121,6 +123,8 @@ private:
   AdaptationMode adaptation_ = AdaptationMode::room;
   Adaptation adapt_;  // the shown frame's (render_frame: from its stone in view)
   bool false_color_ = false;             // the viewport in false colour, with a legend (core/false_color.h)
+  std::optional<double> glare_age_;      // --glare's observer (core/glare.h); nullopt: never
+  bool glare_ = true;                    // the "glare" checkbox: the eye's glare around bright glass
   Haze haze_;                            // the light shafts (the haze slider, `haze`); off: no shaft pass
   // `plan on` (the plan/false-colour toggle): the camera and false-colour setting it replaced, restored by `plan off`.
   struct PlanSaved {
@@ -128,6 +132,7 @@ private:
     bool false_color;
   };
   std::optional<PlanSaved> plan_;
+  Camera plan_camera_;  // view_camera(scene_, "plan"): no glare while it is shown (a map, no one's eye)
   void set_camera(const Camera& camera);
   void set_plan(bool on);
   std::optional<double> auto_ev_;        // the automatic modes' EV100 now

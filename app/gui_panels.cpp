@@ -198,6 +198,10 @@ void GuiApp::draw_left_panel() {
       push(action::Exposure{e});
     }
     ImGui::EndDisabled();
+    ImGui::Checkbox("glare", &glare_);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("The eye's disability glare around bright glass (CIE 146:2002, a %.0f-year-old's eye)",
+                        glare_age_.value_or(kGlareDefaultAge));
     ImGui::Checkbox("false colour (log cd/m2)", &false_color_);
     if (false_color_) {
       // The legend: the scale of the exposure shown, top band first, a label at each decade.

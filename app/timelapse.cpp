@@ -208,6 +208,7 @@ json settings_json(const TimelapseSettings& o, const Scene& scene, const FramePi
   s["height"] = o.height;
   s["exposure"] = o.exposure.to_string();
   if (o.adaptation == AdaptationMode::none) s["adaptation"] = "none";
+  if (o.glare != kGlareDefaultAge) s["glare"] = glare_to_string(o.glare);
   if (o.false_color || o.false_color_range) s["false_color"] = o.false_color_range ? o.false_color_range->text : "auto";
   if (o.frames.has(FrameSet::mp4)) s["fps"] = out.fps;
   s["shard"] = o.shard ? json(o.shard->to_string()) : json(nullptr);
@@ -394,7 +395,7 @@ void run_single(const TimelapseSettings& o) {
   FramesDone frames;
   if (out.frames())
     frames = frames_pass({scene, pipeline, in.all, in.mine, dir, in.date, zone, out.exr, out.png, o.width, o.height, o.jobs, ev100,
-                          false_color, o.adaptation, report});
+                          false_color, o.adaptation, o.false_color || o.false_color_range ? std::nullopt : o.glare, report});
   if (out.mp4) make_mp4(dir, out.fps);
   if (out.mp4 && sensors) make_mp4(dir, out.fps, SensorsPass::kPlanPattern, "plan.mp4");
   const double frames_s = seconds_since(t_frames);

@@ -15,6 +15,7 @@
 
 #include "core/civil_time.h"
 #include "core/chromatic_adaptation.h"
+#include "core/glare.h"
 #include "core/exposure.h"
 #include "core/false_color.h"
 #include "core/fidelity.h"
@@ -102,6 +103,7 @@ struct TimelapseSettings {
   int width = 1280, height = 720;          ///< checked by check_image_size at the door
   ExposureSetting exposure;                ///< auto-fixed | adapt | a fixed EV100 (core/exposure.h)
   AdaptationMode adaptation = AdaptationMode::room;  ///< PNG/MP4 colour (core/chromatic_adaptation.h)
+  std::optional<double> glare = kGlareDefaultAge;  ///< PNG/MP4 glare, the observer's age; nullopt: off (core/glare.h)
   bool false_color = false;                ///< PNG/MP4 frames in false colour (core/false_color.h)
   std::optional<Spelled<FalseColorScale>> false_color_range;  ///< MIN,MAX cd/m2; implies false_color
   std::optional<double> fps;               ///< MP4 instants a second, 1..120; default: the run lasts ~20 s

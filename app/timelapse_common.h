@@ -113,6 +113,7 @@ struct FramesJob {
   const std::vector<double>& ev100;       ///< per instant of the whole run
   const std::optional<FalseColorScale>& false_color;
   AdaptationMode adaptation;              ///< the PNGs' chromatic adaptation (core/chromatic_adaptation.h)
+  std::optional<double> glare;            ///< the PNGs' glare, the observer's age (core/glare.h); nullopt: none
   const std::function<void(const char*, std::size_t, std::size_t)>& report;  ///< may throw (cancel)
 };
 struct FramesDone {

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "app/image_io.h"
+#include "core/glare.h"
 #include "app/timelapse_common.h"
 #include "core/exposure.h"
 #include "core/text.h"
@@ -159,6 +160,9 @@ FramesDone frames_pass(const FramesJob& job) {
   std::vector<std::string> black(job.instants.size());  // per instant: why its PNG is entirely black, or ""
   std::size_t done = 0;
   const std::optional<FalseColorScale>& false_color = job.false_color;
+  // The eye's glare on the PNGs (core/glare.h), one kernel for the run's camera.
+  std::optional<GlareKernel> glare;
+  if (job.glare) glare = glare_kernel(pixel_pitch_deg(scene.camera.fov_deg, job.height), *job.glare);
   for (std::size_t i : job.mine) {
     job.report("frames", done++, job.mine.size());
     const std::string stem = frame_stem(i);
@@ -189,8 +193,9 @@ FramesDone frames_pass(const FramesJob& job) {
     const double ev_png = job.ev100[i];
     const bool want_exr = job.exr && !fs::exists(exr), want_png = job.png && !fs::exists(png);
     const bool daylight = frame.direct_normal_lux > 0 || frame.diffuse_horizontal_lux > 0;
-    writers.push([image, exr, png, label, ev_png, want_exr, want_png, daylight, i, &false_color, &black] {
+    writers.push([image, exr, png, label, ev_png, want_exr, want_png, daylight, i, &false_color, &black, &glare] {
       if (want_exr) write_exr(exr, *image, /*half_float=*/true);
+      if (want_png && glare) apply_glare(image->rgb, image->width, image->height, *glare);  // after the EXR: it stays linear
       if (want_png && vitrail::app::write_png(png, *image, ev_png, label, false_color ? &*false_color : nullptr))
         black[i] = black_frame_reason(*image, daylight, ev_png);
     });

@@ -11,6 +11,7 @@ add_library(vitrail_core STATIC
   false_color.cpp
   fidelity.cpp
   frame.cpp
+  glare.cpp
   glass.cpp
   glass_tables.cpp
   haze.cpp

@@ -47,6 +47,7 @@ list(SORT VITRAIL_SHADER_FILES)
 add_library(vitrail_gpu STATIC
   context.cpp
   display.cpp
+  glare_pass.cpp
   gl.cpp
   interior_pass.cpp
   renderer.cpp

@@ -30,18 +30,27 @@ Program display_program() {
 
 Display::Display() : program_(display_program()) {}
 
-void Display::draw(const Framebuffer& frame, const PixelRect& target, double ev100, const Adaptation& adaptation) const {
-  draw_rect(frame, target, ev100, adaptation, nullptr);
+void Display::draw(const Framebuffer& frame, const PixelRect& target, double ev100, const Adaptation& adaptation,
+                   const GlareKernel* glare) const {
+  draw_rect(frame, target, ev100, adaptation, nullptr, glare);
 }
 
 void Display::draw_false_color(const Framebuffer& frame, const PixelRect& target, const FalseColorScale& scale) const {
-  draw_rect(frame, target, 0.0, Adaptation{}, &scale);
+  draw_rect(frame, target, 0.0, Adaptation{}, &scale, nullptr);
 }
 
 void Display::draw_rect(const Framebuffer& frame, const PixelRect& target, double ev100, const Adaptation& adaptation,
-                        const FalseColorScale* scale) const {
+                        const FalseColorScale* scale, const GlareKernel* glare) const {
   const int w = std::min(target.width, frame.width()), h = std::min(target.height, frame.height());
   if (w <= 0 || h <= 0) return;
+  GLuint shown = frame.color_texture();
+  if (glare) {
+    GLint bound = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
+    if (!glare_) glare_ = std::make_unique<GlarePass>();
+    shown = glare_->apply(shown, frame.width(), frame.height(), *glare);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(bound));
+  }
   glViewport(target.x, target.y, w, h);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
@@ -69,7 +78,7 @@ void Display::draw_rect(const Framebuffer& frame, const PixelRect& target, doubl
       for (std::uint8_t c : false_color_band_rgb8(b, *scale)) table.push_back(static_cast<float>(c) / 255.0f);
     glUniform3fv(display_uniform::kFcTable, scale->bands(), table.data());
   }
-  glBindTextureUnit(0, frame.color_texture());
+  glBindTextureUnit(0, shown);
   empty_.bind();
   glDrawArrays(GL_TRIANGLES, 0, 3);
   check_gl("Display::draw");

@@ -357,6 +357,40 @@ void ColorTarget::begin(bool clear) const {
   if (depth_.get() != 0) glClearNamedFramebufferfv(fbo_.get(), GL_DEPTH, 0, &one);
 }
 
+FloatTarget::FloatTarget(int width, int height) : width_(width), height_(height) {
+  const GLuint color = make_texture(GL_RGBA32F, width, height);
+  color_ = GlName<detail::delete_texture>(color);
+  glTextureParameteri(color, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(color, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTextureParameteri(color, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(color, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  GLuint fbo = 0;
+  glCreateFramebuffers(1, &fbo);
+  fbo_ = GlName<detail::delete_framebuffer>(fbo);
+  glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, color, 0);
+  check_gl("FloatTarget");
+  if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw GlError("FloatTarget incomplete");
+}
+
+void FloatTarget::begin() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
+  glViewport(0, 0, width_, height_);
+}
+
+void FloatTarget::upload(const std::vector<float>& rgba) const {
+  VITRAIL_CHECK_OP(rgba.size(), ==, static_cast<std::size_t>(width_) * height_ * 4);
+  glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  const std::size_t row = static_cast<std::size_t>(width_) * 4;
+  for (int y = 0; y < height_; ++y)  // GL's rows run bottom-up
+    glTextureSubImage2D(color_.get(), 0, 0, height_ - 1 - y, width_, 1, GL_RGBA, GL_FLOAT, rgba.data() + row * y);
+  check_gl("FloatTarget::upload");
+}
+
+std::vector<float> FloatTarget::read_rgba() const {
+  return read_texture<float>(color_.get(), width_, height_, 4, GL_RGBA, GL_FLOAT, "FloatTarget::read_rgba");
+}
+
 DepthMap::DepthMap(int size) : size_(size) {
   GLint max_texture = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture);

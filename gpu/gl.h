@@ -221,6 +221,26 @@ private:
   GlName<detail::delete_framebuffer> fbo_;
 };
 
+/// An RGBA32F colour texture (nearest filtering, clamped) with a framebuffer drawing into it and no
+/// depth: the levels of the display's glare (gpu/glare_pass.h). `upload` fills it from rgba rows top
+/// first, as read_rgba returns them (the tests' frames).
+class FloatTarget {
+public:
+  FloatTarget(int width, int height);
+  int width() const { return width_; }
+  int height() const { return height_; }
+  /// Binds it for drawing and sets the viewport to all of it.
+  void begin() const;
+  GLuint texture() const { return color_.get(); }
+  void upload(const std::vector<float>& rgba) const;
+  std::vector<float> read_rgba() const;  ///< 4 floats per pixel, top row first
+
+private:
+  int width_, height_;
+  GlName<detail::delete_texture> color_;
+  GlName<detail::delete_framebuffer> fbo_;
+};
+
 /// A square depth-only render target (the interior's sun maps): a DEPTH_COMPONENT32F texture with
 /// depth comparison (GL_LEQUAL) and linear filtering, so a sampler2DShadow fetch returns the 2×2
 /// bilinear percentage of texels whose stored depth is ≥ the reference.

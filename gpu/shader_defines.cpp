@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "core/glare.h"
 #include "core/spectrum.h"
 
 namespace vitrail::gpu {
@@ -65,6 +66,19 @@ std::string shader_constants() {
   location("VITRAIL_LOC_DISPLAY_FC_TABLE", display_uniform::kFcTable);
   location("VITRAIL_LOC_DISPLAY_ADAPTED", display_uniform::kAdapted);
   location("VITRAIL_LOC_DISPLAY_ADAPT", display_uniform::kAdapt);
+  location("VITRAIL_LOC_GLARE_MODE", glare_uniform::kMode);
+  location("VITRAIL_LOC_GLARE_SRC_SIZE", glare_uniform::kSrcSize);
+  location("VITRAIL_LOC_GLARE_DST_HEIGHT", glare_uniform::kDstHeight);
+  location("VITRAIL_LOC_GLARE_AXIS", glare_uniform::kAxis);
+  location("VITRAIL_LOC_GLARE_RADIUS", glare_uniform::kRadius);
+  location("VITRAIL_LOC_GLARE_KEEP", glare_uniform::kKeep);
+  location("VITRAIL_LOC_GLARE_OCTAVES", glare_uniform::kOctaves);
+  location("VITRAIL_LOC_GLARE_TAPS", glare_uniform::kTaps);
+  location("VITRAIL_LOC_GLARE_WEIGHT", glare_uniform::kWeight);
+  location("VITRAIL_LOC_GLARE_SCALE", glare_uniform::kScale);
+  location("VITRAIL_LOC_GLARE_LEVEL_SIZE", glare_uniform::kLevelSize);
+  location("VITRAIL_GLARE_MAX_RADIUS", glare_uniform::kGlareMaxRadius);
+  location("VITRAIL_GLARE_OCTAVES", kGlareOctaves);
   location("VITRAIL_LOC_INTERIOR_VIEW_PROJECTION", interior_uniform::kViewProjection);
   location("VITRAIL_LOC_INTERIOR_WINDOW_COUNT", interior_uniform::kWindowCount);
   location("VITRAIL_LOC_INTERIOR_SUN", interior_uniform::kSun);

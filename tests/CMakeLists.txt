@@ -24,6 +24,7 @@ add_executable(test_core
   core/test_chromatic_adaptation.cpp
   core/test_false_color.cpp
   core/test_exposure.cpp
+  core/test_glare.cpp
   core/test_interior.cpp
   core/test_interior_lobe.cpp
   core/test_bounce_reference.cpp

@@ -10,8 +10,10 @@
 #include "core/civil_time.h"
 #include "core/data_path.h"
 #include "core/frame.h"
+#include "core/glare.h"
 #include "core/haze.h"
 #include "gpu/context.h"
+#include "gpu/glare_pass.h"
 #include "gpu/renderer.h"
 
 namespace {
@@ -206,6 +208,46 @@ void BM_Interior(benchmark::State& state) {
   state.SetLabel(labels[c]);
 }
 BENCHMARK(BM_Interior)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Repetitions(5);
+
+// The eye's glare (core/glare.h, gpu/glare_pass.h; docs/performance.md "Display"): the default camera's
+// kernel on a frame of the default scene's interior (15:00) at 1280×720 (arg 1 = 0) and 3840×2160
+// (arg 1 = 1), on the CPU as the PNG writers apply it (arg 0 = 0, one thread) and as the GPU passes the GUI
+// draws (arg 0 = 1, with glFinish). Process CPU time; compare with BM_Interior's day frame of the same run.
+void BM_Glare(benchmark::State& state) {
+  const bool gpu_pass = state.range(0) != 0;
+  const int w = state.range(1) ? 3840 : 1280, h = state.range(1) ? 2160 : 720;
+  frame_for("balanced");
+  Setup& s = setup();
+  const FramePipeline& p = *s.pipelines["balanced/scene"];
+  static std::map<int, RenderedFrame> frames;
+  static std::map<int, std::unique_ptr<gpu::Renderer>> renderers;
+  if (!renderers.count(w)) {
+    renderers[w] = std::make_unique<gpu::Renderer>(s.scene, p.features(), w, h);
+    frames[w] = renderers[w]->render(p.at(parse_iso8601("2026-06-21T15:00:00", Zone::parse(s.scene.site.zone))).lighting);
+  }
+  const GlareKernel kernel = glare_kernel(pixel_pitch_deg(s.scene.camera.fov_deg, h));
+  if (gpu_pass) {
+    gpu::GlarePass pass;
+    const GLuint color = renderers[w]->framebuffer().color_texture();
+    pass.apply(color, w, h, kernel);  // the shader's first draw compiles it
+    glFinish();
+    for (auto _ : state) {
+      pass.apply(color, w, h, kernel);
+      glFinish();
+    }
+  } else {
+    std::vector<float> rgb = frames[w].rgb;
+    for (auto _ : state) {
+      state.PauseTiming();
+      rgb = frames[w].rgb;
+      state.ResumeTiming();
+      apply_glare(rgb, w, h, kernel);
+      benchmark::DoNotOptimize(rgb.data());
+    }
+  }
+  state.SetLabel(std::string(gpu_pass ? "gpu" : "cpu") + (state.range(1) ? " 3840x2160" : " 1280x720"));
+}
+BENCHMARK(BM_Glare)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Repetitions(5);
 
 // The CPU side of a frame: sun, daylight, sky, occlusion and the per-pane spectral lighting.
 void BM_FrameLighting(benchmark::State& state) {

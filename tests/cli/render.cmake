@@ -12,6 +12,8 @@ vitrail_cli_test(cli_render_bad_exposure ARGS render --time 2026-06-21T15:00:00 
   STDERR "--exposure 'adapt:0': adapt:SECONDS needs a positive number of seconds")
 vitrail_cli_test(cli_render_bad_adaptation ARGS render --time 2026-06-21T15:00:00 --adaptation d65 --out ${RENDER_OUT}/never.png RC 2
   STDERR "^vitrail: error: --adaptation 'd65': expected room or none\n$")
+vitrail_cli_test(cli_render_bad_glare ARGS render --time 2026-06-21T15:00:00 --glare young --out ${RENDER_OUT}/never.png RC 2
+  STDERR "^vitrail: error: --glare 'young': expected on, off or the observer's age in years \\(1-100\\)\n$")
 vitrail_cli_test(cli_timelapse_bad_adaptation ARGS timelapse --adaptation eye --out ${RENDER_OUT}/never RC 2
   STDERR "--adaptation 'eye': expected room or none")
 vitrail_cli_test(cli_render_cpu ARGS render --time 2026-06-21T15:00:00 --width 64 --height 48 --cpu --out ${RENDER_OUT}/cpu.exr
@@ -34,6 +36,8 @@ add_test(NAME cli_timelapse_end_to_end COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_F
 vitrail_cli_test(cli_timelapse_bad_frames ARGS timelapse --frames gif --out ${RENDER_OUT}/bad RC 2 STDERR "--frames 'gif'")
 vitrail_cli_test(cli_timelapse_bad_shard ARGS timelapse --shard 3/2 --out ${RENDER_OUT}/bad RC 2 STDERR "--shard '3/2'")
 vitrail_cli_test(cli_timelapse_bad_from ARGS timelapse --from 25:00 --out ${RENDER_OUT}/bad RC 2 STDERR "--from '25:00'")
+vitrail_cli_test(cli_timelapse_bad_glare ARGS timelapse --glare 120 --out ${RENDER_OUT}/bad RC 2
+  STDERR "--glare '120': expected on, off or the observer's age in years \\(1-100\\)")
 vitrail_cli_test(cli_timelapse_bad_exposure ARGS timelapse --exposure 15ev --out ${RENDER_OUT}/bad RC 2
   STDERR "--exposure '15ev': expected auto-fixed, adapt\\[:SECONDS\\] or an EV100 number")
 # MP4 through ffmpeg, an optional tool: tested where it is installed.

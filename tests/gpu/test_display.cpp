@@ -17,7 +17,9 @@
 #include "core/spectrum.h"
 #include "core/tone_map.h"
 #include "gpu/context.h"
+#include "core/glare.h"
 #include "gpu/display.h"
+#include "gpu/glare_pass.h"
 #include "tests/support/glass_colour.h"
 
 namespace vitrail::gpu {
@@ -190,6 +192,90 @@ TEST_F(DisplayPass, FalseColourShowsTheCpuBand) {
   }
   for (std::size_t b = 0; b < seen.size(); ++b) EXPECT_TRUE(seen[b]) << "band " << static_cast<int>(b) - 1 << " not exercised";
   EXPECT_EQ(differ, near_edge);
+}
+
+// A frame of a dark room with a sunlit lancet in it, the sun's disk behind one pane, out-of-gamut glass
+// and bad pixels: radiance (W m⁻² sr⁻¹), 4 floats a texel, rows top first.
+std::vector<float> window_frame(int w, int h) {
+  std::vector<float> t(4 * static_cast<std::size_t>(w * h), 0.0f);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> stone(0.005f, 0.02f), glass(0.0f, 3.0f);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float* p = &t[4 * (static_cast<std::size_t>(y) * w + x)];
+      const bool lancet = x > w / 3 && x < w / 3 + w / 10 && y > h / 5 && y < 3 * h / 4;
+      for (int c = 0; c < 3; ++c) p[c] = lancet ? glass(random) : stone(random);
+      if (lancet && (x + y) % 7 == 0) p[0] = -0.3f * p[1];  // cobalt blue's negative red
+    }
+  const auto at = [&](int x, int y) { return &t[4 * (static_cast<std::size_t>(y) * w + x)]; };
+  at(w / 3 + 5, h / 3)[0] = at(w / 3 + 5, h / 3)[1] = at(w / 3 + 5, h / 3)[2] = 2e7f;  // the sun's disk
+  at(3, 3)[1] = std::numeric_limits<float>::quiet_NaN();
+  at(w - 4, h - 4)[2] = std::numeric_limits<float>::infinity();
+  return t;
+}
+
+TEST_F(DisplayPass, GlareEqualsTheCpuGlare) {
+  // 301 × 173: odd sizes, so every level's [1 3 3 1] and edges are exercised; 0.2° a pixel puts the
+  // octaves at levels 0 to 5.
+  const int w = 301, h = 173;
+  const std::vector<float> texels = window_frame(w, h);
+  const GlareKernel kernel = glare_kernel(0.2);
+  const FloatTarget frame(w, h);
+  frame.upload(texels);
+  GlarePass pass;
+  pass.apply(frame.texture(), w, h, kernel);
+  const std::vector<float> gpu = pass.read_rgba();
+  std::vector<float> cpu(3 * static_cast<std::size_t>(w * h));
+  for (std::size_t i = 0; i < cpu.size() / 3; ++i)
+    for (int c = 0; c < 3; ++c) cpu[3 * i + c] = texels[4 * i + c];
+  apply_glare(cpu, w, h, kernel);
+  double worst = 0;
+  for (std::size_t i = 0; i < cpu.size() / 3; ++i)
+    for (int c = 0; c < 3; ++c) {
+      const float a = gpu[4 * i + c], b = cpu[3 * i + c];
+      if (!std::isfinite(b)) {
+        EXPECT_EQ(std::isnan(a), std::isnan(b)) << i;
+        continue;
+      }
+      // Float sums in another order (and fused multiply-adds): relative to the pixel and its veil.
+      const double err = std::abs(a - b) / (std::abs(b) + 1e-3);
+      worst = std::max(worst, err);
+      EXPECT_LT(err, 1e-4) << "pixel " << i % w << "," << i / w << " channel " << c << ": " << a << " vs " << b;
+    }
+  std::printf("[ glare    ] GPU against CPU, worst relative difference %.2e\n", worst);
+  // The veil is there: the stone beside the lancet is lit by it.
+  EXPECT_GT(cpu[3 * (static_cast<std::size_t>(h / 2) * w + w / 3 - 10) + 1], 0.05f);
+}
+
+TEST_F(DisplayPass, ShowsTheGlareThePngWriterWritesWithinOneStep) {
+  const int w = 301, h = 173;
+  const std::vector<float> texels = window_frame(w, h);
+  const GlareKernel kernel = glare_kernel(0.2);
+  const double ev100 = 6.0, l_max = saturation_luminance(ev100);
+  const Framebuffer frame(w, h);
+  glTextureSubImage2D(frame.color_texture(), 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, texels.data());
+  const std::vector<std::uint8_t> shown =
+      show(frame, w, h, [&](const Display& d) { d.draw(frame, {0, 0, w, h}, ev100, {}, &kernel); });
+  // The PNG path: photometric (× 683 in float), glare, display transform. Rows: the Framebuffer's
+  // texels went in bottom-up (GL rows), so the CPU's image is the texels flipped.
+  std::vector<float> rgb(3 * static_cast<std::size_t>(w * h));
+  const float k = static_cast<float>(kMaxLuminousEfficacy);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c)
+        rgb[3 * (static_cast<std::size_t>(h - 1 - y) * w + x) + c] = k * texels[4 * (static_cast<std::size_t>(y) * w + x) + c];
+  apply_glare(rgb, w, h, kernel);
+  std::size_t lit = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = static_cast<std::size_t>(h - 1 - y) * w + x, g = static_cast<std::size_t>(y) * w + x;
+      const auto cpu = display_rgb8({rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]}, l_max);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_LE(std::abs(int(shown[4 * g + c]) - int(cpu[c])), 1) << "pixel " << x << "," << y << " channel " << c;
+        lit += cpu[c] > 0;
+      }
+    }
+  EXPECT_GT(lit, static_cast<std::size_t>(w * h));
 }
 
 }  // namespace
