@@ -12,8 +12,6 @@ namespace vitrail {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
-/// σ spans at least this many texels of the level it is blurred at.
-constexpr double kMinTexels = 2;
 
 /// c of c/θ² per steradian, θ in radians.
 double spread_constant(double age_years) { return 10 * (1 + std::pow(age_years / 70, 4)) * kDeg * kDeg; }
@@ -105,20 +103,21 @@ std::vector<float> glare_taps(const GlareOctave& o) {
   return out;
 }
 
-GlareKernel glare_kernel(double pixel_deg, double age_years) {
-  VITRAIL_CHECK(pixel_deg > 0);
+GlareKernel glare_kernel(double pixel_deg, double age_years, double min_texels) {
+  VITRAIL_CHECK(pixel_deg > 0 && min_texels >= 1);
   GlareKernel k;
   const double w = 2 * std::numbers::pi * spread_constant(age_years) * std::numbers::ln2;
   for (int i = 0; i < kGlareOctaves; ++i) {
     GlareOctave o;
     o.sigma_px = kGlareSigma0Deg * std::ldexp(1.0, i) / pixel_deg;
     o.weight = w;
-    // The coarsest level where σ spans two texels; its pyramid (each [1 3 3 1]/8 step at texel t adds
-    // 0.75 t²: (4^m − 1)/4 pixels² in all) and the bilinear return (a tent of half-width 2^m: 4^m/6) are
-    // taken out of σ².
-    while (o.sigma_px / std::ldexp(1.0, o.level + 1) >= kMinTexels) ++o.level;
+    // The coarsest level where σ spans a texel; its pyramid (each [1 3 3 1]/8 step at texel t adds
+    // 0.75 t²: (4^m − 1)/4 pixels² in all) and the way back up (a bilinear step from texel 2^j to 2^(j−1)
+    // is a tent of half-width 2^j: Σ 4^j/6 = (4^(m+1) − 4)/18) are taken out of σ².
+    while (o.sigma_px / std::ldexp(1.0, o.level + 1) >= min_texels) ++o.level;
     const double texel2 = std::ldexp(1.0, 2 * o.level);
-    o.level_sigma = std::sqrt(std::max(o.sigma_px * o.sigma_px - (texel2 - 1) / 4 - texel2 / 6, 0.25 * texel2) / texel2);
+    const double spread = (texel2 - 1) / 4 + (4 * texel2 - 4) / 18;
+    o.level_sigma = std::sqrt(std::max(o.sigma_px * o.sigma_px - spread, 0.25 * texel2) / texel2);
     o.radius = static_cast<int>(std::ceil(3 * o.level_sigma));
     k.scattered += w;
     k.octaves.push_back(o);
@@ -134,32 +133,43 @@ void apply_glare(std::span<float> rgb, int width, int height, const GlareKernel&
   std::vector<Level> pyramid{{width, height, std::vector<float>(rgb.size())}};
   std::transform(rgb.begin(), rgb.end(), pyramid[0].rgb.begin(), clean);
   for (int m = 1; m <= top; ++m) pyramid.push_back(half(pyramid.back()));
-
-  std::vector<float> veil(rgb.size(), 0.0f);
+  std::vector<Level> blurred;
   for (const GlareOctave& o : kernel.octaves) {
     const std::vector<float> w = glare_taps(o);
-    const Level blurred = blur(blur(pyramid[o.level], w, true), w, false);
-    // Back to full resolution: bilinear between texel centres, (x + 0.5)/2^m − 0.5 texels.
-    const float scale = 1.0f / static_cast<float>(1 << o.level), weight = static_cast<float>(o.weight);
-    for (int y = 0; y < height; ++y) {
-      const float fy = (static_cast<float>(y) + 0.5f) * scale - 0.5f;
+    blurred.push_back(blur(blur(pyramid[o.level], w, true), w, false));
+  }
+  // Coarse to fine: the sum at level m is the one at m + 1 brought up by bilinear interpolation between
+  // texel centres ((x + 0.5)/2 − 0.5 texels there), plus each octave blurred at m times its weight.
+  // Level 0's is the veil.
+  Level sum;
+  for (int m = top; m >= 0; --m) {
+    Level next{pyramid[m].width, pyramid[m].height, std::vector<float>(pyramid[m].rgb.size())};
+    for (int y = 0; y < next.height; ++y) {
+      const float fy = (static_cast<float>(y) + 0.5f) * 0.5f - 0.5f;
       const int y0 = static_cast<int>(std::floor(fy));
       const float ty = fy - static_cast<float>(y0);
-      for (int x = 0; x < width; ++x) {
-        const float fx = (static_cast<float>(x) + 0.5f) * scale - 0.5f;
+      for (int x = 0; x < next.width; ++x) {
+        const float fx = (static_cast<float>(x) + 0.5f) * 0.5f - 0.5f;
         const int x0 = static_cast<int>(std::floor(fx));
         const float tx = fx - static_cast<float>(x0);
         for (int c = 0; c < 3; ++c) {
-          const float a = blurred.at(x0, y0, c) + tx * (blurred.at(x0 + 1, y0, c) - blurred.at(x0, y0, c));
-          const float b = blurred.at(x0, y0 + 1, c) + tx * (blurred.at(x0 + 1, y0 + 1, c) - blurred.at(x0, y0 + 1, c));
-          veil[(static_cast<std::size_t>(y) * width + x) * 3 + c] += weight * (a + ty * (b - a));
+          float v = 0.0f;
+          if (m < top) {
+            const float a = sum.at(x0, y0, c) + tx * (sum.at(x0 + 1, y0, c) - sum.at(x0, y0, c));
+            const float b = sum.at(x0, y0 + 1, c) + tx * (sum.at(x0 + 1, y0 + 1, c) - sum.at(x0, y0 + 1, c));
+            v = a + ty * (b - a);
+          }
+          for (std::size_t k = 0; k < kernel.octaves.size(); ++k)
+            if (kernel.octaves[k].level == m) v += static_cast<float>(kernel.octaves[k].weight) * blurred[k].at(x, y, c);
+          next.rgb[(static_cast<std::size_t>(y) * next.width + x) * 3 + c] = v;
         }
       }
     }
+    sum = std::move(next);
   }
   const float keep = static_cast<float>(1 - kernel.scattered);
   for (std::size_t i = 0; i < rgb.size(); ++i)
-    if (std::isfinite(rgb[i])) rgb[i] = keep * rgb[i] + veil[i];
+    if (std::isfinite(rgb[i])) rgb[i] = keep * rgb[i] + sum.rgb[i];
 }
 
 }  // namespace vitrail

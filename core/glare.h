@@ -33,6 +33,10 @@ inline constexpr double kGlareDefaultAge = 25;
 /// The octaves of the Gaussian sum: σ_k = kGlareSigma0Deg · 2^k, k < kGlareOctaves.
 inline constexpr int kGlareOctaves = 6;
 inline constexpr double kGlareSigma0Deg = 1.0;
+/// Each Gaussian is blurred at the coarsest level where σ spans at least this many texels: with 1 the
+/// veil is within 6.0 % of the equation from 2° to 16°, with 2 within 5.2 % at more GPU time
+/// (docs/rendering.md "Glare", docs/performance.md "Display").
+inline constexpr double kGlareMinTexels = 1;
 
 /// `--glare`: on (the observer kGlareDefaultAge years old), off (nullopt), or the observer's age in
 /// years, a number in [1, 100]. InputError "--glare 'TEXT': …" otherwise.
@@ -60,7 +64,7 @@ struct GlareKernel {
   std::vector<GlareOctave> octaves;
   double scattered = 0;  ///< s = Σ w: what leaves each pixel's own image
 };
-GlareKernel glare_kernel(double pixel_deg, double age_years = kGlareDefaultAge);
+GlareKernel glare_kernel(double pixel_deg, double age_years = kGlareDefaultAge, double min_texels = kGlareMinTexels);
 
 /// The angle one pixel subtends at the centre of a pinhole image `height` pixels tall with vertical
 /// field of view `fov_deg`: atan(2 tan(fov/2) / height), degrees.

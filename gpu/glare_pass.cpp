@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/error.h"
 #include "gpu/shader_defines.h"
@@ -11,16 +12,19 @@ namespace vitrail::gpu {
 
 namespace {
 
-Program glare_program() {
+/// glare.frag's program for one mode: 0 the pyramid's next level, 1 a blur pass, 2 a step of the sum.
+Program glare_program(int mode) {
   const Shader vert = Shader::embedded("display.vert");
-  const Shader frag(GL_FRAGMENT_SHADER, shader_with_prelude(shaders::shader_source("glare.frag"), shader_constants() + "#line 2\n"),
+  const Shader frag(GL_FRAGMENT_SHADER,
+                    shader_with_prelude(shaders::shader_source("glare.frag"), shader_constants() + "#define VITRAIL_GLARE_MODE " +
+                                                                                  std::to_string(mode) + "\n#line 2\n"),
                     "glare.frag");
   return Program({std::cref(vert), std::cref(frag)});
 }
 
 }  // namespace
 
-GlarePass::GlarePass() : program_(glare_program()) {}
+GlarePass::GlarePass() : down_(glare_program(0)), blur_(glare_program(1)), sum_(glare_program(2)) {}
 
 void GlarePass::draw(const FloatTarget& target) const {
   target.begin();
@@ -34,7 +38,7 @@ GLuint GlarePass::apply(GLuint color, int width, int height, const GlareKernel& 
   int top = 0;
   for (const GlareOctave& o : kernel.octaves) top = std::max(top, o.level);
   if (width != width_ || height != height_) {
-    pyramid_.clear(), blurred_.clear(), scratch_.clear();
+    pyramid_.clear(), blurred_.clear(), scratch_.clear(), sums_.clear();
     out_ = std::make_unique<FloatTarget>(width, height);
     width_ = width, height_ = height;
   }
@@ -49,15 +53,14 @@ GLuint GlarePass::apply(GLuint color, int width, int height, const GlareKernel& 
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);
-  program_.use();
   empty_.bind();
-  glUniform1i(glare_uniform::kMode, 0);
+  down_.use();
   for (int m = 1; m <= top; ++m) {
     glBindTextureUnit(0, level_texture(m - 1));
     glUniform2i(glare_uniform::kSrcSize, size[m - 1].first, size[m - 1].second);
     draw(*pyramid_[m - 1]);
   }
-  glUniform1i(glare_uniform::kMode, 1);
+  blur_.use();
   for (std::size_t k = 0; k < kernel.octaves.size(); ++k) {
     const GlareOctave& o = kernel.octaves[k];
     VITRAIL_CHECK(o.radius <= glare_uniform::kGlareMaxRadius);
@@ -78,20 +81,33 @@ GLuint GlarePass::apply(GLuint color, int width, int height, const GlareKernel& 
     glBindTextureUnit(0, scratch_[k]->texture());
     draw(*blurred_[k]);
   }
-  glUniform1i(glare_uniform::kMode, 2);
-  glUniform2i(glare_uniform::kSrcSize, width, height);
+  // The sum, coarse to fine (core/glare.cpp): level m from the sum at m + 1 and the octaves blurred at m.
+  sum_.use();
   glUniform1f(glare_uniform::kKeep, static_cast<float>(1 - kernel.scattered));
-  glUniform1i(glare_uniform::kOctaves, static_cast<GLint>(kernel.octaves.size()));
-  for (std::size_t k = 0; k < kernel.octaves.size(); ++k) {
-    const GlareOctave& o = kernel.octaves[k];
-    const GLint i = static_cast<GLint>(k);
-    glUniform1f(glare_uniform::kWeight + i, static_cast<float>(o.weight));
-    glUniform1f(glare_uniform::kScale + i, 1.0f / static_cast<float>(1 << o.level));
-    glUniform2i(glare_uniform::kLevelSize + i, size[o.level].first, size[o.level].second);
-    glBindTextureUnit(1 + static_cast<GLuint>(k), blurred_[k]->texture());
+  glBindTextureUnit(7, color);
+  while (static_cast<int>(sums_.size()) < top) sums_.push_back(nullptr);
+  for (int m = top; m >= 0; --m) {
+    FloatTarget* target = m == 0 ? out_.get() : sums_[m - 1].get();
+    if (m > 0 && (!target || target->width() != size[m].first || target->height() != size[m].second)) {
+      sums_[m - 1] = std::make_unique<FloatTarget>(size[m].first, size[m].second);
+      target = sums_[m - 1].get();
+    }
+    glUniform1i(glare_uniform::kCoarser, m < top ? 1 : 0);
+    if (m < top) {
+      glBindTextureUnit(0, sums_[m]->texture());
+      glUniform2i(glare_uniform::kSrcSize, size[m + 1].first, size[m + 1].second);
+    }
+    GLint count = 0;
+    for (std::size_t k = 0; k < kernel.octaves.size(); ++k) {
+      if (kernel.octaves[k].level != m) continue;
+      glUniform1f(glare_uniform::kWeight + count, static_cast<float>(kernel.octaves[k].weight));
+      glBindTextureUnit(1 + static_cast<GLuint>(count), blurred_[k]->texture());
+      ++count;
+    }
+    glUniform1i(glare_uniform::kOctaves, count);
+    glUniform1i(glare_uniform::kFinal, m == 0 ? 1 : 0);
+    draw(*target);
   }
-  glBindTextureUnit(0, color);
-  draw(*out_);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   check_gl("GlarePass::apply");
   return out_->texture();

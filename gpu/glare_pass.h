@@ -22,11 +22,12 @@ public:
 
 private:
   void draw(const FloatTarget& target) const;
-  Program program_;
+  Program down_, blur_, sum_;  // glare.frag's three modes
   VertexArray empty_;
   int width_ = 0, height_ = 0;
   std::vector<std::unique_ptr<FloatTarget>> pyramid_;  // levels 1, 2, … (level 0 is the frame)
   std::vector<std::unique_ptr<FloatTarget>> blurred_, scratch_;  // per octave: its level's size
+  std::vector<std::unique_ptr<FloatTarget>> sums_;  // the sum at levels 1, 2, … (level 0's is out_)
   std::unique_ptr<FloatTarget> out_;
 };
 

@@ -66,7 +66,6 @@ std::string shader_constants() {
   location("VITRAIL_LOC_DISPLAY_FC_TABLE", display_uniform::kFcTable);
   location("VITRAIL_LOC_DISPLAY_ADAPTED", display_uniform::kAdapted);
   location("VITRAIL_LOC_DISPLAY_ADAPT", display_uniform::kAdapt);
-  location("VITRAIL_LOC_GLARE_MODE", glare_uniform::kMode);
   location("VITRAIL_LOC_GLARE_SRC_SIZE", glare_uniform::kSrcSize);
   location("VITRAIL_LOC_GLARE_DST_HEIGHT", glare_uniform::kDstHeight);
   location("VITRAIL_LOC_GLARE_AXIS", glare_uniform::kAxis);
@@ -75,8 +74,8 @@ std::string shader_constants() {
   location("VITRAIL_LOC_GLARE_OCTAVES", glare_uniform::kOctaves);
   location("VITRAIL_LOC_GLARE_TAPS", glare_uniform::kTaps);
   location("VITRAIL_LOC_GLARE_WEIGHT", glare_uniform::kWeight);
-  location("VITRAIL_LOC_GLARE_SCALE", glare_uniform::kScale);
-  location("VITRAIL_LOC_GLARE_LEVEL_SIZE", glare_uniform::kLevelSize);
+  location("VITRAIL_LOC_GLARE_COARSER", glare_uniform::kCoarser);
+  location("VITRAIL_LOC_GLARE_FINAL", glare_uniform::kFinal);
   location("VITRAIL_GLARE_MAX_RADIUS", glare_uniform::kGlareMaxRadius);
   location("VITRAIL_GLARE_OCTAVES", kGlareOctaves);
   location("VITRAIL_LOC_INTERIOR_VIEW_PROJECTION", interior_uniform::kViewProjection);

@@ -38,18 +38,18 @@ inline constexpr int kAdapt = 201;       ///< u_adapt (mat3, core/chromatic_adap
 
 /// Uniform locations of the glare program (glare.frag, gpu/glare_pass.h): VITRAIL_LOC_GLARE_<NAME>.
 namespace glare_uniform {
-inline constexpr int kMode = 0;        ///< u_mode (int: 0 the pyramid's next level, 1 a blur pass, 2 the sum)
 inline constexpr int kSrcSize = 1;     ///< u_src_size (ivec2, the sampled level's size)
 inline constexpr int kDstHeight = 2;   ///< u_dst_height (int, the drawn level's height)
 inline constexpr int kAxis = 3;        ///< u_axis (int: 0 along x, 1 along y)
 inline constexpr int kRadius = 4;      ///< u_radius (int, ≤ kGlareMaxRadius)
 inline constexpr int kKeep = 5;        ///< u_keep (float, 1 − s)
-inline constexpr int kOctaves = 6;     ///< u_octaves (int)
+inline constexpr int kOctaves = 6;     ///< u_octaves (int, the octaves blurred at the level drawn)
 inline constexpr int kTaps = 10;       ///< u_taps[2 kGlareMaxRadius + 1] (float)
 inline constexpr int kWeight = 40;     ///< u_weight[kGlareOctaves] (float)
-inline constexpr int kScale = 50;      ///< u_level_scale[kGlareOctaves] (float, 2^−level)
-inline constexpr int kLevelSize = 60;  ///< u_level_size[kGlareOctaves] (ivec2)
-/// Taps each side of a blur pass: σ stays under 4 texels at its level (core/glare.cpp), so ⌈3σ⌉ ≤ 12.
+inline constexpr int kCoarser = 50;    ///< u_coarser (int: 1 when a coarser sum is brought up)
+inline constexpr int kFinal = 51;      ///< u_final (int: 1 at level 0, where the frame is added)
+/// Taps each side of a blur pass: σ stays under 2 texels at its level (core/glare.cpp), so ⌈3σ⌉ ≤ 6;
+/// room for σ under 4.
 inline constexpr int kGlareMaxRadius = 12;
 }  // namespace glare_uniform
 

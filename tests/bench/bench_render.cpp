@@ -212,7 +212,7 @@ BENCHMARK(BM_Interior)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->Measure
 // The eye's glare (core/glare.h, gpu/glare_pass.h; docs/performance.md "Display"): the default camera's
 // kernel on a frame of the default scene's interior (15:00) at 1280×720 (arg 1 = 0) and 3840×2160
 // (arg 1 = 1), on the CPU as the PNG writers apply it (arg 0 = 0, one thread) and as the GPU passes the GUI
-// draws (arg 0 = 1, with glFinish). Process CPU time; compare with BM_Interior's day frame of the same run.
+// draws (arg 0 = 1, with glFinish); arg 2 the texels σ spans at least at its level (kGlareMinTexels 1, or 2). Process CPU time; compare with BM_Interior's day frame of the same run.
 void BM_Glare(benchmark::State& state) {
   const bool gpu_pass = state.range(0) != 0;
   const int w = state.range(1) ? 3840 : 1280, h = state.range(1) ? 2160 : 720;
@@ -225,7 +225,8 @@ void BM_Glare(benchmark::State& state) {
     renderers[w] = std::make_unique<gpu::Renderer>(s.scene, p.features(), w, h);
     frames[w] = renderers[w]->render(p.at(parse_iso8601("2026-06-21T15:00:00", Zone::parse(s.scene.site.zone))).lighting);
   }
-  const GlareKernel kernel = glare_kernel(pixel_pitch_deg(s.scene.camera.fov_deg, h));
+  const GlareKernel kernel = glare_kernel(pixel_pitch_deg(s.scene.camera.fov_deg, h), kGlareDefaultAge,
+                                          static_cast<double>(state.range(2)));
   if (gpu_pass) {
     gpu::GlarePass pass;
     const GLuint color = renderers[w]->framebuffer().color_texture();
@@ -245,9 +246,10 @@ void BM_Glare(benchmark::State& state) {
       benchmark::DoNotOptimize(rgb.data());
     }
   }
-  state.SetLabel(std::string(gpu_pass ? "gpu" : "cpu") + (state.range(1) ? " 3840x2160" : " 1280x720"));
+  state.SetLabel(std::string(gpu_pass ? "gpu" : "cpu") + (state.range(1) ? " 3840x2160" : " 1280x720") +
+                 (state.range(2) == 1 ? "" : ", sigma over 2 texels"));
 }
-BENCHMARK(BM_Glare)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Repetitions(5);
+BENCHMARK(BM_Glare)->ArgsProduct({{0, 1}, {0, 1}, {1, 2}})->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Repetitions(5);
 
 // The CPU side of a frame: sun, daylight, sky, occlusion and the per-pane spectral lighting.
 void BM_FrameLighting(benchmark::State& state) {

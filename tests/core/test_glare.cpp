@@ -46,8 +46,8 @@ TEST(Glare, ScattersTheEquationsShareOfTheLight) {
   EXPECT_NEAR(k.scattered, kGlareOctaves * 2 * std::numbers::pi * c * std::numbers::ln2, 1e-12);
   EXPECT_NEAR(k.scattered, 0.0809, 5e-4);
   for (const GlareOctave& o : k.octaves) {
-    EXPECT_GE(o.sigma_px / std::ldexp(1.0, o.level), 2.0);     // two texels or more at its level
-    EXPECT_LT(o.sigma_px / std::ldexp(1.0, o.level + 1), 2.0);  // the coarsest such level
+    EXPECT_GE(o.sigma_px / std::ldexp(1.0, o.level), 1.0);     // a texel or more at its level
+    EXPECT_LT(o.sigma_px / std::ldexp(1.0, o.level + 1), 1.0);  // the coarsest such level
   }
 }
 
@@ -72,14 +72,14 @@ TEST(Glare, APointSourcesVeilFollowsTheEquationAndKeepsTheEnergy) {
       worst = std::max(worst, std::abs(ratio - 1));
     }
   }
-  EXPECT_LT(worst, 0.08) << "the octave sum's ripple and its top end; measured 6.4 % (at 16°), 2°-11° 2.6 %";
+  EXPECT_LT(worst, 0.08) << "the octave sum's ripple, its sampling and its top end; measured 6.0 % (at 16°), 2°-11° 4.6 %";
   // The source keeps 1 − s of itself (and a little veil); the frame's sum is the source's, less the
   // Gaussians' share that falls outside the frame's ±40.05° (32°: 38 % of it, 0.5 % of the light).
   EXPECT_NEAR(im.at(mid, mid, 0) / source, 1 - k.scattered, 2e-3);
   double lost = 0;
   for (const GlareOctave& o : k.octaves) lost += o.weight * (1 - std::pow(std::erf((mid + 0.5) / (o.sigma_px * std::sqrt(2.0))), 2));
   EXPECT_GT(lost, 4e-3);
-  EXPECT_NEAR(sum(im, 2) / source, 1.0 - lost, 5e-4);
+  EXPECT_NEAR(sum(im, 2) / source, 1.0 - lost, 1e-3);  // measured 5e-4
   // Past the equation's 30° the veil falls off faster than 1/θ².
   EXPECT_LT(im.at(mid + 390, mid, 1), glare_spread(39.0) * e);
 }
