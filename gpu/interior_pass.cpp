@@ -268,7 +268,9 @@ void InteriorPass::prepare(const InteriorLighting& light) {
                        static_cast<float>(light.interreflected.z));
   sun_up_ = light.sun_up;
   if (!sun_up_) return;
+  bool moved = false;
   if (light.sun != sun_ || sun_dirs_.empty()) {
+    moved = true;
     sun_ = light.sun;
     sun_dirs_.clear();
     for (const glm::dvec3& d : sun_disk_directions(sun_, options_.sun_samples)) sun_dirs_.emplace_back(d);
@@ -277,12 +279,15 @@ void InteriorPass::prepare(const InteriorLighting& light) {
       if (glm::dot(windows_[w].n, sun_) > 0) facing_.push_back(static_cast<GLint>(w));
     draw_sun_maps();
   }
-  // The beams change with the hour even for the same sun.
-  if (options_.haze.on()) draw_beam_map(*beam_map_, beams_);
-  if (lobe_) {
+  // The beams change with the hour even for the same sun; the same sun and beams keep the maps drawn.
+  const bool same = !moved && beams == drawn_beams_;
+  if (options_.haze.on() && !(same && haze_map_drawn_)) draw_beam_map(*beam_map_, beams_);
+  haze_map_drawn_ = options_.haze.on();
+  if (lobe_ && !same) {
     draw_beam_map(*lobe_beam_map_, beams_lobe_);
     lobe_beam_map_->generate_mipmaps();
   }
+  drawn_beams_ = std::move(beams);
 }
 
 void InteriorPass::draw_beam_map(const ColorTarget& target, const Buffer& beams) {

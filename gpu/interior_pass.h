@@ -82,6 +82,10 @@ private:
   double texel_m_ = 0, depth_m_ = 1;
   glm::vec3 ambient_{0.0f};
   std::vector<glm::vec3> sun_dirs_;
+  // The beams the beam maps hold now (and whether haze's is drawn): a frame with the same sun and beams
+  // (the camera moved, or the same instant again) keeps them instead of redrawing and re-mipmapping.
+  std::vector<glm::vec4> drawn_beams_;
+  bool haze_map_drawn_ = false;
   std::vector<GLint> facing_;  // windows whose outward normal faces the sun
   // Textured glass (lobe_spread): its panes leave the sharp path (beams_sharp_) for the lobe beam map,
   // blurred per fragment by the lobe's width at the window's distance (docs/interior.md "Textured glass").

@@ -24,6 +24,7 @@
 #include "core/exposure.h"
 #include "core/tone_map.h"
 #include "core/frame.h"
+#include "core/haze.h"
 #include "core/interior_light.h"
 #include "core/render_cpu.h"
 #include "gpu/context.h"
@@ -344,6 +345,41 @@ TEST_F(Aov, ExrLayersRoundTrip) {
   broken.sky.pop_back();
   EXPECT_THROW(app::write_exr(dir / "broken.exr", broken, false), std::invalid_argument);
   if (!std::getenv("VITRAIL_TEST_KEEP")) fs::remove_all(dir);
+}
+
+// The beam maps (haze's, and the lobe's with its mipmaps) are kept while the sun and the beams stay:
+// a renderer that has drawn other instants and other cameras draws exactly what a new one draws.
+TEST_F(Aov, KeptBeamMapsDrawWhatFreshOnesDraw) {
+  const Scene scene = load_scene(kScenes / "box_seedy.toml");
+  const FramePipeline pipeline(scene);
+  const Frame a = pipeline.at(sun_at(180, 35)), b = pipeline.at(sun_at(200, 40));
+  const Camera side{{-1.5, -1.5, 1.7}, {1, 1, 0.5}, 70};
+  Renderer reused(scene, pipeline.features(), kSize, kSize);
+  reused.set_haze(parse_haze("0.05"));
+  ASSERT_TRUE(reused.interior() && reused.interior()->lobe());
+  reused.set_camera(side);
+  reused.render(a.lighting);
+  reused.render(b.lighting);  // the sun moves: the maps are redrawn for b
+  reused.set_camera(kDown);
+  const RenderedFrame b_down = reused.render(b.lighting);  // the camera moves: b's maps are kept
+  reused.render(a.lighting);
+  const RenderedFrame a_down = reused.render(a.lighting);  // the same instant twice
+  for (const auto& [frame, lighting] : {std::pair{&b_down, &b.lighting}, std::pair{&a_down, &a.lighting}}) {
+    Renderer fresh(scene, pipeline.features(), kSize, kSize);
+    fresh.set_haze(parse_haze("0.05"));
+    fresh.set_camera(kDown);
+    const RenderedFrame f = fresh.render(*lighting);
+    EXPECT_EQ(f.rgb, frame->rgb);
+  }
+  // A sun that changes only its beams (the same direction, another hour's light) redraws them.
+  Frame dimmer = a;
+  for (Xyz& beam : dimmer.lighting.interior->beam) beam = {beam.x * 0.5, beam.y * 0.5, beam.z * 0.5};
+  const RenderedFrame half = reused.render(dimmer.lighting);
+  Renderer fresh(scene, pipeline.features(), kSize, kSize);
+  fresh.set_haze(parse_haze("0.05"));
+  fresh.set_camera(kDown);
+  EXPECT_EQ(fresh.render(dimmer.lighting).rgb, half.rgb);
+  EXPECT_NE(half.rgb, a_down.rgb);
 }
 
 }  // namespace
