@@ -85,6 +85,17 @@ void linear_clamped(GLuint id) {
   glTextureParameteri(id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 }
 
+/// A framebuffer drawing into `color` alone (level 0); GlError naming `what` when it is incomplete.
+GlName<detail::delete_framebuffer> color_framebuffer(GLuint color, const char* what) {
+  GLuint fbo = 0;
+  glCreateFramebuffers(1, &fbo);
+  GlName<detail::delete_framebuffer> name(fbo);
+  glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, color, 0);
+  check_gl(what);
+  if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw GlError(std::string(what) + " incomplete");
+  return name;
+}
+
 }  // namespace
 
 namespace detail {
@@ -335,14 +346,8 @@ ColorTarget::ColorTarget(int width, int height, int levels) : width_(width), hei
   if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw GlError("ColorTarget incomplete");
 }
 
-ColorTarget::ColorTarget(GLuint color, int width, int height) : width_(width), height_(height), borrowed_(color) {
-  GLuint fbo = 0;
-  glCreateFramebuffers(1, &fbo);
-  fbo_ = GlName<detail::delete_framebuffer>(fbo);
-  glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, color, 0);
-  check_gl("ColorTarget (borrowed)");
-  if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw GlError("ColorTarget incomplete");
-}
+ColorTarget::ColorTarget(GLuint color, int width, int height)
+    : width_(width), height_(height), borrowed_(color), fbo_(color_framebuffer(color, "ColorTarget (borrowed)")) {}
 
 void ColorTarget::generate_mipmaps() const {
   if (levels_ > 1) glGenerateTextureMipmap(texture());
@@ -364,12 +369,7 @@ FloatTarget::FloatTarget(int width, int height) : width_(width), height_(height)
   glTextureParameteri(color, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTextureParameteri(color, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTextureParameteri(color, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  GLuint fbo = 0;
-  glCreateFramebuffers(1, &fbo);
-  fbo_ = GlName<detail::delete_framebuffer>(fbo);
-  glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, color, 0);
-  check_gl("FloatTarget");
-  if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw GlError("FloatTarget incomplete");
+  fbo_ = color_framebuffer(color, "FloatTarget");
 }
 
 void FloatTarget::begin() const {
