@@ -83,7 +83,10 @@ private:
         break;
       case Mode::value: {
         const int container = !frames_.empty() && frames_.back().array ? frames_.back().depth : value_depth_;
-        if (c == '[' || c == '{') {
+        // Inside a token (1[ …) a bracket is not an array or a table for toml++: it is still reading
+        // the number or bare word, so it opens nothing here either.
+        if ((c == '[' || c == '{') && at_token_start()) {
+          opened_ = i_;
           frames_.push_back({c == '[', container + 1});
           deeper(container + 1);
           if (c == '{') enter_inline_key();
@@ -105,8 +108,10 @@ private:
   bool at_token_start() const {
     if (i_ == 0 || (i_ == 3 && s_.substr(0, 3) == "\xEF\xBB\xBF")) return true;
     switch (s_[i_ - 1]) {
-      case ' ': case '\t': case '\r': case '\n': case '=': case ',': case '[': case '{':
+      case ' ': case '\t': case '\r': case '\n': case '=': case ',':
         return true;
+      case '[': case '{':  // in a value, only a bracket that opened an array or an inline table
+        return mode_ != Mode::value || opened_ + 1 == i_;
       case '.':  // a dotted key's next part; in a value (2.'x') the dot belongs to a number
         return mode_ != Mode::value;
       default:
@@ -214,6 +219,7 @@ private:
   int dots_ = 0;              ///< dots so far in that key (or header)
   int value_depth_ = 0;       ///< depth of the table a value being read belongs to
   std::vector<Frame> frames_; ///< open arrays and inline tables
+  std::size_t opened_ = std::string_view::npos;  ///< where the last array or inline table of a value opened
 };
 
 }  // namespace

@@ -110,6 +110,13 @@ TEST(TomlGuard, AQuoteInsideATokenDoesNotOpenAString) {
   EXPECT_NE(error_of("x = ab\"\xC3\xA9\"").find("U+00E9"), std::string::npos);
   EXPECT_NE(error_of("c = [0.0, 2.'\xC3\xA9]").find("t.toml:1:14: character U+00E9"), std::string::npos);
   EXPECT_EQ(error_of("a.\"b\" = [\"c\",'d']\n[\"e\".'f']\ng = {h='i'}\n"), "");
+  // The fuzzer's reproducer of this session's CI run: "1[" is one token to toml++, so the quote after
+  // its bracket opens no string and the U+00E9 after it is refused; it reached __builtin_unreachable
+  // in toml++ 3.3.0's is_non_ascii_horizontal_whitespace, which has no case for U+00A1..U+0499.
+  EXPECT_NE(error_of("facing_azimlasses =1[\"XX\xC3\xA9XX\", \"copper\"]\n").find("t.toml:1:25: character U+00E9"),
+            std::string::npos);
+  EXPECT_NE(error_of("x = 1{\"\xC3\xA9\"}").find("U+00E9"), std::string::npos);
+  EXPECT_EQ(error_of("x = [[\"\xC3\xA9\"], {a = \"\xC3\xA9\"}]\ny = {b = [\"\xC3\xA9\"]}\n"), "");
 }
 
 TEST(TomlGuard, NonAsciiAfterAMultiLineBackslashIsRefused) {
