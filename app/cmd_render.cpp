@@ -128,8 +128,7 @@ void run(const RenderOptions& o) {
     // The eye's glare on what a person would see: not on the false colour (a measurement) nor the plan
     // (a map from above, no one's eye).
     if (glare_age && !o.false_color && !o.false_color_range && o.view != "plan")
-      apply_glare(image.rgb, image.width, image.height,
-                  glare_kernel(pixel_pitch_deg(scene.camera.fov_deg, image.height), *glare_age));
+      apply_glare(image.rgb, image.width, image.height, view_glare_kernel(scene.camera.fov_deg, image.height, *glare_age));
     const bool black = write_png(o.out, image, ev100, label, o.false_color || o.false_color_range ? &scale : nullptr);
     if (black)
       std::fprintf(stderr, "vitrail: warning: %s is entirely black: %s\n", o.out.c_str(),

@@ -190,9 +190,7 @@ void GuiApp::set_exposure(const ExposureSetting& exposure) {
 }
 
 const ExposureMeter& GuiApp::meter() {
-  const bool same = meter_ && meter_camera_.position == camera_.position && meter_camera_.look_at == camera_.look_at &&
-                    meter_camera_.fov_deg == camera_.fov_deg && meter_width_ == viewport_.width &&
-                    meter_height_ == viewport_.height;
+  const bool same = meter_ && meter_camera_ == camera_ && meter_width_ == viewport_.width && meter_height_ == viewport_.height;
   if (!same) {
     meter_ = std::make_unique<ExposureMeter>(scene_, camera_, pipeline_->features(), viewport_.width, viewport_.height);
     meter_camera_ = camera_, meter_width_ = viewport_.width, meter_height_ = viewport_.height;
@@ -295,12 +293,11 @@ void GuiApp::render_frame() {
   glClear(GL_COLOR_BUFFER_BIT);
   if (false_color_)
     display_->draw_false_color(renderer_->framebuffer(), viewport_, false_color_scale_for_ev100(ev100()));
-  else if (glare_ && !(camera_.position == plan_camera_.position && camera_.look_at == plan_camera_.look_at &&
-                       camera_.fov_deg == plan_camera_.fov_deg)) {
+  else if (glare_ && camera_ != plan_camera_) {
     // The eye's glare (core/glare.h) for the camera shown, as `vitrail render` gives its PNG; not on the
     // plan (a map from above) nor in false colour (a measurement).
     const GlareKernel kernel =
-        glare_kernel(pixel_pitch_deg(camera_.fov_deg, renderer_->framebuffer().height()), glare_age_.value_or(kGlareDefaultAge));
+        view_glare_kernel(camera_.fov_deg, renderer_->framebuffer().height(), glare_age_.value_or(kGlareDefaultAge));
     display_->draw(renderer_->framebuffer(), viewport_, ev100(), adapt_, &kernel);
   } else {
     display_->draw(renderer_->framebuffer(), viewport_, ev100(), adapt_);

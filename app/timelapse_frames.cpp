@@ -162,7 +162,7 @@ FramesDone frames_pass(const FramesJob& job) {
   const std::optional<FalseColorScale>& false_color = job.false_color;
   // The eye's glare on the PNGs (core/glare.h), one kernel for the run's camera.
   std::optional<GlareKernel> glare;
-  if (job.glare) glare = glare_kernel(pixel_pitch_deg(scene.camera.fov_deg, job.height), *job.glare);
+  if (job.glare) glare = view_glare_kernel(scene.camera.fov_deg, job.height, *job.glare);
   for (std::size_t i : job.mine) {
     job.report("frames", done++, job.mine.size());
     const std::string stem = frame_stem(i);

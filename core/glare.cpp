@@ -125,6 +125,10 @@ GlareKernel glare_kernel(double pixel_deg, double age_years, double min_texels) 
   return k;
 }
 
+GlareKernel view_glare_kernel(double fov_deg, int height, double age_years) {
+  return glare_kernel(pixel_pitch_deg(fov_deg, height), age_years);
+}
+
 void apply_glare(std::span<float> rgb, int width, int height, const GlareKernel& kernel) {
   VITRAIL_CHECK(width > 0 && height > 0);
   VITRAIL_CHECK_OP(rgb.size(), ==, static_cast<std::size_t>(width) * height * 3);

@@ -65,6 +65,9 @@ struct GlareKernel {
   double scattered = 0;  ///< s = Σ w: what leaves each pixel's own image
 };
 GlareKernel glare_kernel(double pixel_deg, double age_years = kGlareDefaultAge, double min_texels = kGlareMinTexels);
+/// The kernel for a pinhole view: glare_kernel(pixel_pitch_deg(fov_deg, height), age_years) (what the PNG
+/// writers and the GUI take for their camera and image).
+GlareKernel view_glare_kernel(double fov_deg, int height, double age_years = kGlareDefaultAge);
 
 /// The angle one pixel subtends at the centre of a pinhole image `height` pixels tall with vertical
 /// field of view `fov_deg`: atan(2 tan(fov/2) / height), degrees.

@@ -68,6 +68,7 @@ struct Camera {
   glm::dvec3 look_at{0, 10, 5};
   double fov_deg = 60;  ///< vertical
   double near_m = 0.05;  ///< near clip plane (the plan view's distant camera sets it close to the roof)
+  bool operator==(const Camera&) const = default;
 };
 
 /// A named viewpoint of the scene (`[[view]]`, chosen with --view NAME). "plan" is built in
